@@ -1,10 +1,14 @@
 """Sweep machinery of the paper's studies (docs/studies.md): grids, case folders, parallel runs, tables.
 
 Standard library only, so that the runner works with any python3. A study is a grid file (JSON) that
-expands into cases; each case is one `vtgear run` (the output contract of docs/vehicle.md §6.0) in its own folder named from its
-parameters. A case is not rerun when its summary.json exists and the inputs recorded beside it
-(case.json) equal the inputs asked for, and the summary's own inputs agree. Cases run in parallel
-processes (one `vtgear` child per core, OPENBLAS_NUM_THREADS=1) with progress on stderr.
+expands into cases; each case is one run of the coupled model (the output contract of docs/vehicle.md §6.0) in its own
+folder named from its parameters. A case is not rerun when its summary.json exists and the inputs recorded beside it
+(case.json) equal the inputs asked for, and the summary's own inputs agree. Progress on stderr.
+
+Two runners (docs/studies.md): by default the Python package (vtgear.run and vtgear.Params in this process: one
+thread per job, the library's C calls run in parallel, docs/threading.md); with --vtgear PATH or $VTGEAR a
+`vtgear` program, one child process per case (OPENBLAS_NUM_THREADS=1), for another build of the program, a
+stand-in program (the tests' fake), or a case that must be killable and isolated.
 """
 import concurrent.futures
 import csv
@@ -15,6 +19,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 
@@ -68,12 +73,12 @@ class StudyError(Exception):
 # ---------------------------------------------------------------------------------------------- vtgear
 
 def find_vtgear(option=None):
-    """The vtgear program: the option, else $VTGEAR, else build/apps/vtgear of the source tree.
+    """The vtgear program given by the option, else by $VTGEAR; None when neither is given (the studies then run
+    through the Python package, api_runner()).
 
     The first of these that is given decides: a wrong --vtgear or $VTGEAR is an error, not a reason to run
     another program silently."""
-    for where, cand in (("--vtgear", option), ("$VTGEAR", os.environ.get("VTGEAR")),
-                        ("the build tree", os.path.join(SOURCE_DIR, "build", "apps", "vtgear"))):
+    for where, cand in (("--vtgear", option), ("$VTGEAR", os.environ.get("VTGEAR"))):
         if not cand:
             continue
         path = shutil.which(cand) if os.sep not in cand else cand
@@ -81,7 +86,24 @@ def find_vtgear(option=None):
             return os.path.abspath(path)
         raise StudyError("vtgear program not found: %s %s is not an executable file; build it (scripts/build.sh) "
                          "or pass --vtgear PATH or set $VTGEAR" % (where, cand))
-    raise StudyError("vtgear program not found")
+    return None
+
+
+def import_vtgear():
+    """The vtgear Python package: installed, else python/ of this source tree (it finds build/src/libvtgear.so).
+    StudyError when it cannot load (not built)."""
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # one simulation per thread: no idle BLAS threads
+    try:
+        import vtgear
+        return vtgear
+    except ImportError:
+        sys.path.insert(0, os.path.join(SOURCE_DIR, "python"))
+    try:
+        import vtgear
+        return vtgear
+    except (ImportError, OSError) as exc:
+        raise StudyError("the vtgear Python package does not load (%s); build the library (scripts/build.sh) "
+                         "or pass --vtgear PATH to run a vtgear program instead" % exc)
 
 
 def vtgear_command(vtgear):
@@ -106,8 +128,29 @@ def format_value(v):
     return str(v)
 
 
+def _api_params(overrides):
+    """A vtgear.Params with the overrides (in key order, as set_args passes them); StudyError names a bad one."""
+    vt = import_vtgear()
+    p = vt.Params()
+    for k in sorted(overrides):
+        try:
+            p.set("%s=%s" % (k, format_value(overrides[k])))
+        except vt.VtgError as exc:
+            raise StudyError("parameter override %s=%s: %s" % (k, format_value(overrides[k]), exc))
+    return p
+
+
+def _whole(v):
+    return int(v) if isinstance(v, float) and v.is_integer() and abs(v) < 1e15 else v
+
+
 def query_params(vtgear, overrides):
-    """`vtgear params --json` with the overrides: {key: entry} (entry has 'value', 'unit', ...)."""
+    """The registry with the overrides: {key: entry} (entry has 'value', 'unit', ...): from the Python package
+    when vtgear is None, else from `vtgear params --json` of that program."""
+    if vtgear is None:
+        p = _api_params(overrides)
+        return {e["key"]: dict(e, value=_whole(p[e["key"]]), default=_whole(e.get("default")))
+                for e in import_vtgear().registry()}
     cmd = vtgear_command(vtgear) + ["params", "--json"] + set_args(overrides)
     try:
         res = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
@@ -123,6 +166,18 @@ def query_params(vtgear, overrides):
 
 
 def params_text(vtgear, overrides):
+    """The parameter set as text: the Python package's INI case file (every key; `vtgear run params.txt` runs
+    it), or the table of `vtgear params` of the program."""
+    if vtgear is None:
+        p = _api_params(overrides)
+        fd, tmp = tempfile.mkstemp(suffix=".ini")
+        os.close(fd)
+        try:
+            p.save(tmp)
+            with open(tmp) as f:
+                return f.read()
+        finally:
+            os.remove(tmp)
     cmd = vtgear_command(vtgear) + ["params"] + set_args(overrides)
     res = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
     return res.stdout if res.returncode == 0 else res.stderr
@@ -282,6 +337,18 @@ def run_argv(vtgear, c, seed_key, out_dir):
     argv += set_args(overrides)
     argv += ["--out", out_dir, "--json", "--quiet"]
     return argv
+
+
+def run_call(c, seed_key):
+    """The vtgear.run keyword arguments of a case: the same inputs as run_argv, in the same order (the flags,
+    then the --set assignments in key order)."""
+    flags = {"speed_kmh": "speed_kmh", "wheelset": "wheelset", "pinion_eccentricity_m": "pinion_eccentricity",
+             "gear_eccentricity_m": "gear_eccentricity", "duration_s": "duration", "integrator": "integrator"}
+    kw = {flags[key]: c[key] for key, _ in RUN_FLAGS if c.get(key) is not None}
+    overrides = dict(c.get("set", {}))
+    overrides[seed_key] = c["seed"]
+    kw["set"] = ["%s=%s" % (k, format_value(overrides[k])) for k in sorted(overrides)]
+    return kw
 
 
 # ---------------------------------------------------------------------------------------------- resume
@@ -460,8 +527,60 @@ class Progress:
                 self.stream.flush()
 
 
+def _run_program(vtgear, c, seed_key, d, timeout):
+    """One case as a `vtgear run` child process (its stderr into run.log, its stdout into run.json)."""
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", GOTO_NUM_THREADS="1")
+    argv = run_argv(vtgear, c, seed_key, d)
+    try:
+        with open(os.path.join(d, "run.log"), "w") as log:
+            log.write("$ %s\n" % " ".join(argv))
+            log.flush()
+            res = subprocess.run(argv, stdout=subprocess.PIPE, stderr=log, text=True, env=env, timeout=timeout)
+        with open(os.path.join(d, "run.json"), "w") as f:
+            f.write(res.stdout)
+        if res.returncode != 0:
+            return "failed", "vtgear run exited with status %d (see %s)" % (res.returncode, os.path.join(d, "run.log"))
+    except subprocess.TimeoutExpired:
+        return "failed", "vtgear run timed out after %s s" % timeout
+    except OSError as exc:
+        return "failed", "cannot start vtgear: %s" % exc
+    return "ok", ""
+
+
+_STOP = threading.Event()  # set when the runner is interrupted: the running vtgear.run calls stop
+
+
+def _run_api(c, seed_key, d, timeout):
+    """One case through vtgear.run in this thread: summary.json and channels.csv as `vtgear run --out` writes
+    them (RunResult.write), run.log (the call, a failure's message), run.json (the summary, as `--json` prints
+    it). A timeout stops the run at its next progress call (every 200 steps)."""
+    vt = import_vtgear()
+    kw = run_call(c, seed_key)
+    call = "vtgear.run(%s)" % ", ".join("%s=%r" % kv for kv in kw.items())
+    deadline = time.time() + timeout if timeout else None
+
+    def stop(_done, _total):  # a true result stops the run: the timeout, or Ctrl-C in the main thread
+        return _STOP.is_set() or (deadline is not None and time.time() > deadline)
+
+    with open(os.path.join(d, "run.log"), "w") as log:
+        log.write("$ %s\n" % call)
+        try:
+            res = vt.run(progress=stop, **kw)
+            res.write(d, command_line=call)
+            with open(os.path.join(d, "run.json"), "w") as f:
+                json.dump(res.summary_object(call), f, separators=(",", ":"))
+                f.write("\n")
+        except (vt.VtgError, OSError, ValueError) as exc:
+            log.write("%s\n" % exc)
+            if deadline and time.time() > deadline:
+                return "failed", "vtgear.run timed out after %s s" % timeout
+            return "failed", "vtgear.run failed: %s (see %s)" % (exc, os.path.join(d, "run.log"))
+    return "ok", ""
+
+
 def run_case(vtgear, c, seed_key, cases_dir, progress=None, timeout=None):
-    """Run one case unless it is done. Returns a result dict (name, status ok|skipped|failed, dir, message)."""
+    """Run one case unless it is done (vtgear: a program, or None for the Python package). Returns a result dict
+    (name, status ok|skipped|failed, dir, message)."""
     name = case_name(c)
     d = os.path.join(cases_dir, name)
     inputs = case_inputs(c, seed_key)
@@ -473,30 +592,17 @@ def run_case(vtgear, c, seed_key, cases_dir, progress=None, timeout=None):
             os.remove(os.path.join(d, stale))
         except OSError:
             pass
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", GOTO_NUM_THREADS="1")
-    argv = run_argv(vtgear, c, seed_key, d)
     if progress:
         progress.start()
     t0 = time.time()
-    status, msg = "ok", ""
-    try:
-        with open(os.path.join(d, "run.log"), "w") as log:
-            log.write("$ %s\n" % " ".join(argv))
-            log.flush()
-            res = subprocess.run(argv, stdout=subprocess.PIPE, stderr=log, text=True, env=env, timeout=timeout)
-        with open(os.path.join(d, "run.json"), "w") as f:
-            f.write(res.stdout)
-        if res.returncode != 0:
-            status, msg = "failed", "vtgear run exited with status %d (see %s)" % (
-                res.returncode, os.path.join(d, "run.log"))
-        elif not os.path.isfile(os.path.join(d, "summary.json")):
-            status, msg = "failed", "vtgear run wrote no summary.json into %s" % d
-        elif not os.path.isfile(os.path.join(d, "channels.csv")):
-            status, msg = "failed", "vtgear run wrote no channels.csv into %s" % d
-    except subprocess.TimeoutExpired:
-        status, msg = "failed", "vtgear run timed out after %s s" % timeout
-    except OSError as exc:
-        status, msg = "failed", "cannot start vtgear: %s" % exc
+    if vtgear is None:
+        status, msg = _run_api(c, seed_key, d, timeout)
+    else:
+        status, msg = _run_program(vtgear, c, seed_key, d, timeout)
+    if status == "ok" and not os.path.isfile(os.path.join(d, "summary.json")):
+        status, msg = "failed", "vtgear run wrote no summary.json into %s" % d
+    elif status == "ok" and not os.path.isfile(os.path.join(d, "channels.csv")):
+        status, msg = "failed", "vtgear run wrote no channels.csv into %s" % d
     if status == "ok":
         with open(os.path.join(d, "case.json"), "w") as f:
             json.dump(inputs, f, indent=1, sort_keys=True)
@@ -506,7 +612,8 @@ def run_case(vtgear, c, seed_key, cases_dir, progress=None, timeout=None):
 
 
 def run_cases(vtgear, cases, seed_key, cases_dir, jobs=None, quiet=False, timeout=None):
-    """Run the cases in parallel (jobs processes, default os.cpu_count()); a failing case stops nothing."""
+    """Run the cases in parallel (jobs at once, default os.cpu_count(): threads calling vtgear.run, or child
+    processes of the program); a failing case stops nothing."""
     jobs = max(1, jobs or os.cpu_count() or 1)
     os.makedirs(cases_dir, exist_ok=True)
     todo = []
@@ -519,16 +626,24 @@ def run_cases(vtgear, cases, seed_key, cases_dir, jobs=None, quiet=False, timeou
         else:
             todo.append(c)
     if not quiet:
-        sys.stderr.write("%d cases: %d done before, %d to run on %d processes\n"
-                         % (len(cases), len(cases) - len(todo), len(todo), jobs))
+        sys.stderr.write("%d cases: %d done before, %d to run on %d %s\n"
+                         % (len(cases), len(cases) - len(todo), len(todo), jobs,
+                            "threads (vtgear.run)" if vtgear is None else "processes (%s)" % vtgear))
     progress = Progress(len(todo), quiet)
+    _STOP.clear()
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
         futs = [pool.submit(run_case, vtgear, c, seed_key, cases_dir, progress, timeout) for c in todo]
-        for fu in concurrent.futures.as_completed(futs):
-            r = fu.result()
-            results[r["name"]] = r
-            if r["status"] == "failed" and not quiet:
-                sys.stderr.write("  case %s failed: %s\n" % (r["name"], r["message"]))
+        try:
+            for fu in concurrent.futures.as_completed(futs):
+                r = fu.result()
+                results[r["name"]] = r
+                if r["status"] == "failed" and not quiet:
+                    sys.stderr.write("  case %s failed: %s\n" % (r["name"], r["message"]))
+        except KeyboardInterrupt:  # stop the in-process runs at their next progress call, start no more
+            _STOP.set()
+            for fu in futs:
+                fu.cancel()
+            raise
     return [results[case_name(c)] for c in cases]
 
 
@@ -594,14 +709,19 @@ def run_study(grid_path, out_root, vtgear=None, jobs=None, quick=False, quiet=Fa
     os.makedirs(study_dir, exist_ok=True)
     seed_key = grid.get("seed_key", DEFAULT_SEED_KEY)
     params = query_params(prog, grid["set"])  # also checks the study's overrides against the registry
+    where = prog or "the vtgear Python package"
     if seed_key not in params:
         raise StudyError("grid file %s: the irregularity seed key '%s' is not in the registry of %s"
-                         % (grid["_path"], seed_key, prog))
+                         % (grid["_path"], seed_key, where))
     with open(os.path.join(study_dir, "params.json"), "w") as f:
-        json.dump({"study": grid["study"], "vtgear": prog, "set": grid["set"], "quick": quick,
+        json.dump({"study": grid["study"], "vtgear": where, "set": grid["set"], "quick": quick,
                    "params": [params[k] for k in sorted(params)]}, f, indent=1)
     with open(os.path.join(study_dir, "params.txt"), "w") as f:
-        f.write("# study %s: `vtgear params %s`\n" % (grid["study"], " ".join(set_args(grid["set"]))))
+        if prog is None:
+            f.write("# study %s: every parameter with the overrides %s (an INI case file)\n"
+                    % (grid["study"], " ".join(set_args(grid["set"]))))
+        else:
+            f.write("# study %s: `vtgear params %s`\n" % (grid["study"], " ".join(set_args(grid["set"]))))
         f.write(params_text(prog, grid["set"]))
     if not quiet:
         sys.stderr.write("study %s: parameter set written to %s\n"

@@ -22,9 +22,11 @@
  *   `/channels/<name>` per channel with a `unit` attribute; the provenance, t0_s, sample_interval_s and
  *   `columns` as root attributes; groups `/summary` and `/parameters` of attributes.
  * - Binary (`.vtgb`): magic "VTGB0001" (8 bytes), then little-endian uint32 header_len, and a UTF-8
- *   header of header_len bytes: lines `rows=<n>`, `cols=<n>`, `t0=<s>`, `sample_interval=<s>`,
- *   then one `<name>\t<unit>` line per column (the first column is `t`/`s`); then rows*cols
- *   little-endian float64, row-major. python/vtgear/channels.py reads it with struct (numpy optional).
+ *   header of header_len bytes: lines `rows=<n>`, `cols=<n>`, `t0=<s>`, `sample_interval=<s>`, the
+ *   provenance block (`vtgear_version=`, `abi_version=`, `build_id=`, `case_name=`, `date_utc=`, one a line,
+ *   then `command_line=`, `summary <name>=<value>`, `parameter <key>=<value>` as in the CSV comments), then
+ *   one `<name>\t<unit>` line per column (the first column is `t`/`s`); then rows*cols little-endian
+ *   float64, row-major. python/vtgear/channels.py reads it with struct (numpy optional).
  */
 #ifndef VTGEAR_OUTPUT_H
 #define VTGEAR_OUTPUT_H
@@ -70,7 +72,8 @@ VTG_API int vtg_output_write_csv(vtg_context *ctx, const char *path, size_t rows
                                  double sample_interval);
 
 /**
- * Write the same data in the binary channel format (see the file comment).
+ * Write the same data in the binary channel format (see the file comment; vtg_output_write with no parameters:
+ * the provenance block holds version, ABI, build id and date).
  * @return as vtg_output_write_csv.
  * @since 0.1
  */

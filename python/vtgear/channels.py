@@ -2,12 +2,14 @@
 
 Standard library only (struct); when numpy is importable the data come back as a numpy array
 (``use_numpy=None`` means "if available"). The formats are documented in include/vtgear/output.h
-and docs/solver.md:
+and docs/outputs.md:
 
 binary: b"VTGB0001", uint32 little-endian header length, a UTF-8 header of lines
-        ``rows=<n>``, ``cols=<n>``, ``t0=<s>``, ``sample_interval=<s>``, then one ``name<TAB>unit``
-        line per column (the first column is ``t`` in ``s``), then rows*cols little-endian float64,
-        row-major.
+        ``rows=<n>``, ``cols=<n>``, ``t0=<s>``, ``sample_interval=<s>``, the provenance lines
+        (``vtgear_version=``, ``abi_version=``, ``build_id=``, ``case_name=``, ``date_utc=``,
+        ``command_line=``, ``summary <name>=<value>``, ``parameter <key>=<value>``), then one
+        ``name<TAB>unit`` line per column (the first column is ``t`` in ``s``), then rows*cols
+        little-endian float64, row-major.
 CSV:    ``# vtgear channels; sample_interval_s=..; t0_s=..; rows=..``, the provenance comment lines,
         a header row ``t,name,...``, a comment row ``# s,unit,...``, then the rows.
 HDF5:   channels.h5 (h5py): /channels/<name> datasets with a ``unit`` attribute, provenance attributes.
@@ -106,19 +108,21 @@ def read_binary(path, use_numpy=None):
         except UnicodeDecodeError as exc:
             raise ValueError("%s: header is not UTF-8 text (%s)" % (path, exc)) from None
         payload = f.read()
-    lines = header.split("\n")
-    meta = {}
+    meta, prov, summary, params = {}, {}, {}, {}
     names, units = [], []
-    for line in lines:
+    for line in header.split("\n"):
         if not line:
             continue
-        if "\t" in line:
+        if line.startswith(("summary ", "parameter ")) and "=" in line:
+            _provenance_line(line, meta, prov, summary, params)
+        elif "\t" in line:
             name, unit = line.split("\t", 1)
             names.append(name)
             units.append(unit)
         elif "=" in line:
             key, value = line.split("=", 1)
-            meta[key] = value
+            (meta if key in _BINARY_LAYOUT_KEYS else prov)[key] = value
+    _typed_provenance(prov)
     try:
         rows, cols = int(meta["rows"]), int(meta["cols"])
         t0, dt = float(meta["t0"]), float(meta["sample_interval"])
@@ -136,7 +140,21 @@ def read_binary(path, use_numpy=None):
     else:
         fmt = "<%dd" % cols
         data = [struct.unpack_from(fmt, payload, 8 * cols * r) for r in range(rows)]
-    return Channels(names, units, t0, dt, data, np)
+    rec = Channels(names, units, t0, dt, data, np)
+    rec.provenance, rec.summary, rec.parameters = prov, summary, params
+    return rec
+
+
+_BINARY_LAYOUT_KEYS = ("rows", "cols", "t0", "sample_interval")
+
+
+def _typed_provenance(prov):
+    """abi_version as an int, as the HDF5 reader returns it."""
+    if "abi_version" in prov:
+        try:
+            prov["abi_version"] = int(prov["abi_version"])
+        except ValueError:
+            pass
 
 
 _SUFFIX_UNITS = (("_rad_s2", "rad/s^2"), ("_m_s2", "m/s^2"), ("_m_s", "m/s"), ("_N_m", "N m"), ("_N", "N"),
@@ -219,6 +237,7 @@ def read_csv(path, use_numpy=None):
     else:
         dt, t0 = float("nan"), rows[0][0] if rows else float("nan")
     data = np.array(rows, dtype=float).reshape(len(rows), len(names)) if np is not None else rows
+    _typed_provenance(prov)
     rec = Channels(names, units, t0, dt, data, np)
     rec.provenance, rec.summary, rec.parameters = prov, summary, params
     return rec
@@ -228,7 +247,7 @@ def read_hdf5(path, use_numpy=None):
     """Read a channels.h5 file (needs h5py and numpy): the datasets of /channels in the order of the root
     attribute ``columns``, their ``unit`` attributes, the provenance (root attributes), /summary and /parameters."""
     import h5py  # optional: only this reader needs it
-    np = _numpy(True if use_numpy is None else use_numpy)
+    import numpy as np  # h5py needs it; the data become lists below when use_numpy is False
     with h5py.File(path, "r") as f:
         names = str(f.attrs["columns"]).split(",")
         grp = f["channels"]
@@ -239,7 +258,7 @@ def read_hdf5(path, use_numpy=None):
         params = {k: (v.item() if hasattr(v, "item") else v) for k, v in f["parameters"].attrs.items()} \
             if "parameters" in f else {}
     data = np.column_stack(cols) if cols else np.zeros((0, 0))
-    if np is None or use_numpy is False:
+    if use_numpy is False:
         data = [tuple(float(x) for x in row) for row in data]
         np = None
     rec = Channels(names, units, float(prov["t0_s"]), float(prov["sample_interval_s"]), data, np)

@@ -10,8 +10,10 @@ The case is built as `vtgear run` builds it: the registry defaults, then the cas
 library's reference case vtg_vehicle_default_case), then the study flags, then every `set` assignment in order.
 """
 import ctypes
+import math
 import signal as _signal
 import threading
+import time
 
 from . import _lib
 
@@ -47,13 +49,86 @@ PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, c
 
 class RunResult:
     """summary: dict of the run's figures; channels: dict name -> column; names: channel order; units: dict
-    name -> SI unit."""
+    name -> SI unit; params: the vtgear.Params the run was built from; call: the run() call as text."""
 
-    def __init__(self, summary, names, columns, units=None):
+    def __init__(self, summary, names, columns, units=None, params=None, call=None):
         self.summary = summary
         self.names = names
         self.channels = dict(zip(names, columns))
         self.units = dict(zip(names, units or [""] * len(names)))
+        self.params, self.call = params, call
+
+    def write(self, out_dir, format="csv", command_line=None):
+        """out_dir/channels.<csv|h5> and out_dir/summary.json as `vtgear run --out DIR [--format]` writes them
+        (docs/outputs.md): t from the end of the settling (the first row one sample interval after it), the
+        provenance with `command_line` (default: the run() call) and every parameter; summary.json last (a
+        summary.json on disk means both files are whole). Returns the two paths."""
+        import os
+        from . import output
+        if format not in ("csv", "h5"):
+            raise ValueError("format %r: expected 'csv' or 'h5'" % (format,))
+        cmd = command_line if command_line is not None else (self.call or "")
+        figures = {k: v for k, v in self.summary.items() if k != "wheelset"}
+        chan = os.path.join(out_dir, "channels." + format)
+        output.write(chan, self.names[1:], [self.channels[n] for n in self.names[1:]],
+                     units=[self.units[n] for n in self.names[1:]], t0=self.sample_interval(),
+                     sample_interval=self.sample_interval(), params=self.params, command_line=cmd, summary=figures)
+        path = os.path.join(out_dir, "summary.json")
+        _write_json_atomic(path, self.summary_object(cmd))
+        return chan, path
+
+    def sample_interval(self):
+        """The rows' spacing: a whole number of steps dt_s (as `vtgear run` states it in the channel files)."""
+        dt, t = self.summary["dt_s"], self.channels[self.names[0]]
+        rows = len(t)
+        if rows > 1:
+            decim = math.floor((t[rows - 1] - t[0]) / (rows - 1) / dt + 0.5)
+        else:
+            decim = math.floor(1.0 / (self.params["vehicle.run.sample_rate"] * dt) + 0.5)
+        return max(decim, 1) * dt
+
+    def summary_object(self, command_line=""):
+        """summary.json as a dict: every figure ("wheelset" after the first), then "provenance" (docs/outputs.md)."""
+        from . import abi_version, build_id, registry, version
+        out = {}
+        for i, (k, v) in enumerate((k, v) for k, v in self.summary.items() if k != "wheelset"):
+            out[k] = _json_number(v)
+            if i == 0:
+                out["wheelset"] = self.summary.get("wheelset", "")
+        p = self.params
+        params = {}
+        for e in registry():
+            v = p[e["key"]]
+            params[e["key"]] = _json_number(v) if e["kind"] in ("real", "int") else v
+        out["provenance"] = {"vtgear_version": version(), "abi_version": abi_version(), "build_id": build_id(),
+                             "case_name": p["core.case_name"], "command_line": command_line,
+                             "date_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "parameters": params}
+        return out
+
+
+def _json_number(v):
+    """A number as `vtgear run` writes it in JSON: a whole value as an integer, a non-finite one as null."""
+    v = float(v)
+    if not math.isfinite(v):
+        return None
+    return int(v) if v.is_integer() and abs(v) < 1e15 else v
+
+
+def _write_json_atomic(path, obj):
+    import json
+    import os
+    tmp = "%s.tmp-%d" % (path, os.getpid())
+    try:
+        with open(tmp, "w") as f:
+            json.dump(obj, f, separators=(",", ":"))
+            f.write("\n")
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.remove(tmp)
+        except OSError:
+            pass
+        raise
 
     def __repr__(self):
         return "RunResult(%d channels x %d rows, dmf_rms_N=%s)" % (
@@ -109,6 +184,14 @@ class _Progress:
             raise self.error
 
 
+def _call_text(case, assignments, flags):
+    args = ([repr(case)] if case is not None else []) + ["%s=%r" % kv for kv in sorted(flags.items())
+                                                         if kv[1] is not None]
+    if assignments:
+        args.append("set=%r" % (list(assignments),))
+    return "vtgear.run(%s)" % ", ".join(args)
+
+
 def run(case=None, set=(), params=None, progress=None, **flags):
     """Build and run one case; return a RunResult. Flags: speed_kmh, wheelset ('flexible'|'rigid'),
     pinion_eccentricity (m), gear_eccentricity (m), duration (s), integrator ('zhai'|'newmark').
@@ -156,6 +239,6 @@ def run(case=None, set=(), params=None, progress=None, **flags):
             ctx.check(_LIB.vtg_vehicle_run_summary(handle, name.encode(), ctypes.byref(value)))
             summary[name] = value.value
         summary["wheelset"] = p["wheelset.model"]
-        return RunResult(summary, names, _columns(flat, rows, cols), units)
+        return RunResult(summary, names, _columns(flat, rows, cols), units, p, _call_text(case, set, flags))
     finally:
         _LIB.vtg_vehicle_run_destroy(handle)

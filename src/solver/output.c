@@ -1,5 +1,5 @@
 /* Output channels of a system, the binary writer, statistics after a settling time (CSV, HDF5: output_write.c).
- * File layouts: include/vtgear/output.h and docs/solver.md. */
+ * File layouts: include/vtgear/output.h and docs/outputs.md. */
 #include <errno.h>
 #include <math.h>
 #include <stdint.h>
@@ -68,33 +68,36 @@ static void put_le64(unsigned char *b, double v)
   for (int i = 0; i < 8; ++i) b[i] = (unsigned char)(u >> (8 * i));
 }
 
-int vtg_output_write_binary(vtg_context *ctx, const char *path, size_t rows, size_t cols, const double *data,
-                            const char *const *names, const char *const *units, double t0, double sample_interval)
+/* The binary layout (include/vtgear/output.h, docs/outputs.md): magic, header length, header text (rows, cols,
+ * t0, sample_interval, the provenance lines, one name<TAB>unit line per column), then the float64 rows. The
+ * header length is written after the header (measured with ftell: the atomic writer's file is seekable). */
+int vtg__output_write_binary(vtg_context *ctx, const char *fn, const char *path, size_t rows, size_t cols,
+                             const double *data, const char *const *names, const char *const *units, double t0,
+                             double sample_interval, const vtg__provenance *pv)
 {
-  static const char *fn = "vtg_output_write_binary";
-  VTG__REQUIRE_CTX(ctx);
-  int rc = vtg__output_check_args(ctx, fn, path, rows, cols, data, names, sample_interval);
-  if (rc) return rc;
   for (size_t c = 0; c < cols; ++c)
     if (strpbrk(names[c], "\t\n") || (units && units[c] && strpbrk(units[c], "\t\n")))
       return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: channel name or unit %zu ('%s') contains a tab or newline", fn, c,
                        names[c]);
   vtg__afile a;
-  if ((rc = vtg__output_open(ctx, fn, path, "wb", &a))) return rc;
+  int rc = vtg__output_open(ctx, fn, path, "wb", &a);
+  if (rc) return rc;
   FILE *f = a.f;
   errno = 0;
-  /* header text: measure, then write */
-  size_t hlen = (size_t)snprintf(NULL, 0, "rows=%zu\ncols=%zu\nt0=%.17g\nsample_interval=%.17g\nt\ts\n", rows, cols + 1,
-                                 t0, sample_interval);
-  for (size_t c = 0; c < cols; ++c) hlen += strlen(names[c]) + 2 + (units && units[c] ? strlen(units[c]) : 0);
-  int ok = fwrite("VTGB0001", 1, 8, f) == 8;
-  unsigned char lb[8];
-  for (int i = 0; i < 4; ++i) lb[i] = (unsigned char)((uint32_t)hlen >> (8 * i));
-  ok = ok && fwrite(lb, 1, 4, f) == 4;
-  ok = ok && fprintf(f, "rows=%zu\ncols=%zu\nt0=%.17g\nsample_interval=%.17g\nt\ts\n", rows, cols + 1, t0,
-                     sample_interval) > 0;
+  char n1[40], n2[40];
+  vtg_format_double(t0, n1, sizeof n1);
+  vtg_format_double(sample_interval, n2, sizeof n2);
+  unsigned char lb[8] = {0};
+  int ok = fwrite("VTGB0001", 1, 8, f) == 8 && fwrite(lb, 1, 4, f) == 4;
+  ok = ok && fprintf(f, "rows=%zu\ncols=%zu\nt0=%s\nsample_interval=%s\n", rows, cols + 1, n1, n2) > 0;
+  ok = ok && vtg__provenance_lines(f, pv, "", "\n") && fputs("t\ts\n", f) >= 0;
   for (size_t c = 0; c < cols && ok; ++c)
     ok = fprintf(f, "%s\t%s\n", names[c], units && units[c] ? units[c] : "") >= 0;
+  long end = ok ? ftell(f) : -1;
+  if (end < 12 || (unsigned long)(end - 12) > UINT32_MAX) ok = 0;
+  uint32_t hlen = ok ? (uint32_t)(end - 12) : 0;
+  for (int i = 0; i < 4; ++i) lb[i] = (unsigned char)(hlen >> (8 * i));
+  ok = ok && fseek(f, 8, SEEK_SET) == 0 && fwrite(lb, 1, 4, f) == 4 && fseek(f, end, SEEK_SET) == 0;
   for (size_t r = 0; r < rows && ok; ++r) {
     put_le64(lb, t0 + (double)r * sample_interval);
     ok = fwrite(lb, 1, 8, f) == 8;
@@ -104,6 +107,14 @@ int vtg_output_write_binary(vtg_context *ctx, const char *path, size_t rows, siz
     }
   }
   return vtg__output_close(ctx, fn, &a, ok);
+}
+
+int vtg_output_write_binary(vtg_context *ctx, const char *path, size_t rows, size_t cols, const double *data,
+                            const char *const *names, const char *const *units, double t0, double sample_interval)
+{
+  VTG__REQUIRE_CTX(ctx);
+  return vtg_output_write(ctx, path, VTG_FORMAT_BINARY, rows, cols, data, names, units, t0, sample_interval, NULL,
+                          NULL, 0, NULL, NULL);
 }
 
 int vtg_system_write_channels(const vtg_system *sys, const char *path, int format, size_t rows, size_t cols,

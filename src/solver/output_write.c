@@ -1,5 +1,6 @@
 /* Channel files with their provenance: the CSV layout and the format dispatcher (include/vtgear/output.h,
- * docs/outputs.md). The binary writer is in output.c, HDF5 in output_hdf5.c. */
+ * docs/outputs.md). The binary writer is in output.c, HDF5 in output_hdf5.c, the provenance lines of CSV and
+ * binary in provenance.c. */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -42,36 +43,6 @@ int vtg__output_close(vtg_context *ctx, const char *fn, vtg__afile *a, int ok)
   return err ? vtg__fail(ctx, VTG_E_IO, "%s: write to '%s' failed (%s)", fn, a->path, strerror(err)) : VTG_OK;
 }
 
-/* A comment text on one line: newlines become spaces. */
-static int put_line_text(FILE *f, const char *s)
-{
-  for (; s && *s; ++s)
-    if (fputc(*s == '\n' || *s == '\r' ? ' ' : *s, f) == EOF) return 0;
-  return 1;
-}
-
-/* The provenance comment lines of the CSV layout (docs/outputs.md). */
-static int csv_provenance(FILE *f, const vtg__provenance *pv)
-{
-  int ok = fprintf(f, "# vtgear_version=%s; abi_version=%d; build_id=%s; case_name=", vtg_version_string(),
-                   vtg_abi_version(), vtg_build_id()) > 0;
-  ok = ok && put_line_text(f, pv->case_name) && fprintf(f, "; date_utc=%s\n", pv->date_utc) > 0;
-  if (ok && pv->command_line) ok = fputs("# command_line=", f) >= 0 && put_line_text(f, pv->command_line) && fputc('\n', f) != EOF;
-  char num[40];
-  for (size_t i = 0; i < pv->n_summary && ok; ++i) {
-    vtg_format_double(pv->summary_values[i], num, sizeof num);
-    ok = fprintf(f, "# summary %s=%s\n", pv->summary_names[i], num) > 0;
-  }
-  if (pv->params) {
-    char text[4096];
-    for (size_t i = 0; i < vtg_param_count() && ok; ++i) {
-      vtg__provenance_param(pv, i, text, sizeof text);
-      ok = fprintf(f, "# parameter %s=", vtg_param_key(i)) > 0 && put_line_text(f, text) && fputc('\n', f) != EOF;
-    }
-  }
-  return ok;
-}
-
 static int write_csv(vtg_context *ctx, const char *fn, const char *path, size_t rows, size_t cols, const double *data,
                      const char *const *names, const char *const *units, double t0, double sample_interval,
                      const vtg__provenance *pv)
@@ -85,7 +56,7 @@ static int write_csv(vtg_context *ctx, const char *fn, const char *path, size_t 
   vtg_format_double(sample_interval, num, sizeof num);
   vtg_format_double(t0, num2, sizeof num2);
   int ok = fprintf(f, "# vtgear channels; sample_interval_s=%s; t0_s=%s; rows=%zu\n", num, num2, rows) > 0;
-  ok = ok && csv_provenance(f, pv);
+  ok = ok && vtg__provenance_lines(f, pv, "# ", "; ");
   ok = ok && fputs("t", f) >= 0;
   for (size_t c = 0; c < cols && ok; ++c) ok = fprintf(f, ",%s", names[c]) > 0;
   ok = ok && fputs("\n# s", f) >= 0;
@@ -138,7 +109,8 @@ int vtg_output_write(vtg_context *ctx, const char *path, int format, size_t rows
   vtg__provenance_init(&pv, params, command_line, n_summary, summary_names, summary_values);
   switch (format) {
   case VTG_FORMAT_CSV: return write_csv(ctx, fn, path, rows, cols, data, names, units, t0, sample_interval, &pv);
-  case VTG_FORMAT_BINARY: return vtg_output_write_binary(ctx, path, rows, cols, data, names, units, t0, sample_interval);
+  case VTG_FORMAT_BINARY:
+    return vtg__output_write_binary(ctx, fn, path, rows, cols, data, names, units, t0, sample_interval, &pv);
   case VTG_FORMAT_HDF5:
     return vtg__output_write_hdf5(ctx, fn, path, rows, cols, data, names, units, t0, sample_interval, &pv);
   default: return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: format %d is not 0 (CSV), 1 (binary) or 2 (HDF5)", fn, format);

@@ -3,6 +3,7 @@
 #define VTGEAR_SOLVER_PROVENANCE_H
 
 #include <stddef.h>
+#include <stdio.h>
 #include "core/atomic_file.h"
 #include "vtgear/params.h"
 
@@ -21,6 +22,18 @@ void vtg__provenance_init(vtg__provenance *pv, const vtg_params *params, const c
 
 /* Value of registry entry i of pv->params as text (shortest round-trip for numbers); "" on failure. */
 void vtg__provenance_param(const vtg__provenance *pv, size_t i, char *buf, size_t size);
+
+/* The provenance as text lines on f (docs/outputs.md): every line starts with `lead`; the first line carries
+ * vtgear_version, abi_version, build_id, case_name and date_utc joined by `join` (CSV: lead "# ", join "; ";
+ * the binary header: lead "", join "\n", one item a line); then `command_line=...` (when given),
+ * `summary <name>=<value>` per figure and `parameter <key>=<value>` per registry key (when a parameter set is
+ * given). Newlines and tabs in values become spaces. Returns 1, or 0 on a write error. */
+int vtg__provenance_lines(FILE *f, const vtg__provenance *pv, const char *lead, const char *join);
+
+/* Binary writer (output.c) with the provenance in its header. */
+int vtg__output_write_binary(vtg_context *ctx, const char *fn, const char *path, size_t rows, size_t cols,
+                             const double *data, const char *const *names, const char *const *units, double t0,
+                             double sample_interval, const vtg__provenance *pv);
 
 /* Argument checks shared by the writers (names the function). */
 int vtg__output_check_args(vtg_context *ctx, const char *fn, const char *path, size_t rows, size_t cols,
