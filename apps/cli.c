@@ -87,6 +87,23 @@ int cli_double_arg(const char *cmd, int argc, char **argv, int *i, double *out)
   return 0;
 }
 
+/* A --set assignment the command line cannot mean (exit 2): not key=value, or a value that is not a number for a
+ * real or integer key. A value out of bounds, a choice not allowed and an unknown key are refused inputs (1). */
+static int set_is_malformed(const char *s, int rc)
+{
+  if (rc != VTG_E_PARSE) return 0;
+  const char *eq = strchr(s, '=');
+  if (!eq || eq == s) return 1;
+  char key[256];
+  size_t n = (size_t)(eq - s), idx;
+  while (n && (s[n - 1] == ' ' || s[n - 1] == '\t')) --n;
+  if (n >= sizeof key) return 0;
+  memcpy(key, s, n);
+  key[n] = '\0';
+  if (vtg_param_find(key, &idx)) return 0;
+  return vtg_param_kind(idx) == VTG_PARAM_REAL || vtg_param_kind(idx) == VTG_PARAM_INT;
+}
+
 int cli_common_option(cli_common *c, const char *cmd, int argc, char **argv, int *i)
 {
   const char *a = argv[*i];
@@ -111,7 +128,8 @@ int cli_common_option(cli_common *c, const char *cmd, int argc, char **argv, int
     if (!s) return -1;
     int rc = vtg_params_assign(c->params, s);
     if (rc) {
-      cli_fail(cmd, c->ctx, rc);
+      if (set_is_malformed(s, rc)) cli_usage_error(cmd, "--set '%s': %s", s, vtg_context_last_message(c->ctx));
+      else cli_fail(cmd, c->ctx, rc);
       return -1;
     }
     return 1;

@@ -88,7 +88,7 @@ int cmd_run(int argc, char **argv)
       if (strcmp(s, "csv") == 0) format = VTG_FORMAT_CSV;
       else if (strcmp(s, "h5") == 0 || strcmp(s, "hdf5") == 0) format = VTG_FORMAT_HDF5;
       else {
-        cli_usage_error(cmd, "--format '%s': expected csv or h5", s);
+        cli_error(cmd, "--format '%s': expected csv or h5", s);
         goto done;
       }
     } else if (strcmp(argv[i], "--progress") == 0) {
@@ -96,7 +96,7 @@ int cmd_run(int argc, char **argv)
     } else if (strcmp(argv[i], "--progress-interval") == 0) {
       if (cli_double_arg(cmd, argc, argv, &i, &interval)) goto done;
       if (!(interval > 0)) {
-        cli_usage_error(cmd, "--progress-interval %g: expected seconds > 0", interval);
+        cli_error(cmd, "--progress-interval %g: expected seconds > 0", interval);
         goto done;
       }
       want_progress = 1;
@@ -116,7 +116,7 @@ int cmd_run(int argc, char **argv)
     goto done;
   }
   if (format == VTG_FORMAT_HDF5 && !vtg_output_has_hdf5()) {
-    cli_usage_error(cmd, "--format h5: this libvtgear was built without HDF5 (VTG_WITH_HDF5=OFF)");
+    cli_error(cmd, "--format h5: this libvtgear was built without HDF5 (VTG_WITH_HDF5=OFF)");
     goto done;
   }
   cli_progress prog;

@@ -657,7 +657,9 @@ def table_rows(results):
         if row["status"] == "ok":
             try:
                 with open(os.path.join(r["dir"], "summary.json")) as f:
-                    row.update(json.load(f))
+                    summary = json.load(f)
+                summary.pop("provenance", None)  # in summary.json beside the case; not a table column
+                row.update(summary)
                 row.update(cached_derived_metrics(r["dir"], c["duration_s"]))
             except (OSError, ValueError, StudyError, IndexError) as exc:
                 row["status"] = "failed"

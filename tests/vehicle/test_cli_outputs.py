@@ -77,10 +77,32 @@ codes = {
     "unknown command": ([CLI, "nothing"], 2),
     "a parameter out of range (a failed computation)": ([CLI, "run", "--set", "vehicle.run.duration=-1"], 1),
     "a missing case file": ([CLI, "run", "/nonexistent/case.ini"], 1),
+    # out of bounds is a refused input (1) whichever way the value comes: --set, a flag, a case file, an option
+    "solver.dt=-1 by --set": ([CLI, "run", "--set", "solver.dt=-1"], 1),
+    "solver.dt=-1 by --set=": ([CLI, "gear-rig", "--set=solver.dt=-1"], 1),
+    "a flag out of bounds (--duration -1)": ([CLI, "run", "--duration", "-1"], 1),
+    "a flag out of bounds (--speed-kmh 0)": ([CLI, "run", "--speed-kmh=0"], 1),
+    "an option out of bounds (--progress-interval -1)": ([CLI, "run", "--progress-interval", "-1"], 1),
+    "an option out of bounds (--points 0)": ([CLI, "track-receptance", "--points", "0"], 1),
+    "a library argument out of bounds (hertz --load -1)": ([CLI, "hertz", "--curvature-x", "1", "--curvature-y", "2",
+                                                            "--load", "-1"], 1),
+    "params --set out of bounds": ([CLI, "params", "--set", "gear.backlash=-1"], 1),
+    "a choice not allowed (--set)": ([CLI, "run", "--set", "vehicle.run.track=nothing"], 1),
+    "a choice not allowed (--wheelset soft)": ([CLI, "run", "--wheelset", "soft"], 1),
+    "a choice not allowed (--format xyz)": ([CLI, "run", "--format", "xyz"], 1),
+    "an unknown parameter key (--set)": ([CLI, "run", "--set", "no.such.key=1"], 1),
+    # the command line not understood (2)
+    "--set with a non-numeric value": ([CLI, "run", "--set", "solver.dt=abc"], 2),
+    "--set not of the form key=value": ([CLI, "gear-rig", "--set", "solver.dt"], 2),
 }
-for what, (args, want) in codes.items():
-    r = subprocess.run(args, capture_output=True, text=True)
-    check(r.returncode == want and r.stderr.strip(), "exit status %d for %s (got %d: %s)"
-          % (want, what, r.returncode, r.stderr.strip()[:120]))
+with tempfile.TemporaryDirectory() as d:
+    oob = os.path.join(d, "oob.ini")
+    with open(oob, "w") as f:
+        f.write("[solver]\ndt = -1\n")
+    codes["a case file value out of bounds"] = ([CLI, "run", oob], 1)
+    for what, (args, want) in codes.items():
+        r = subprocess.run(args, capture_output=True, text=True)
+        check(r.returncode == want and r.stderr.strip(), "exit status %d for %s (got %d: %s)"
+              % (want, what, r.returncode, r.stderr.strip()[:120]))
 print("# python", sys.executable)
 done()
