@@ -12,7 +12,8 @@
 #             only tabulate and draw
 # Installs what is missing (scripts/deps.sh python3-matplotlib), builds build/, and runs the three studies
 # with Debian's /usr/bin/python3 (matplotlib, numpy). Seeds are fixed in the grid files; each study writes its
-# parameter set (params.json, params.txt) into its output folder. VTGEAR=path overrides build/apps/vtgear.
+# parameter set (params.json, params.txt) into its output folder. The cases run through the Python package
+# (vtgear.run, --jobs threads); VTGEAR=path runs them with that vtgear program instead, one process per case.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 quick="" keep=0 jobs=$(nproc) mpi=0
@@ -22,7 +23,7 @@ while [ $# -gt 0 ]; do
     --keep) keep=1 ;;
     --jobs) jobs="$2"; shift ;;
     --mpi) mpi="$2"; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "scripts/studies.sh: unknown option '$1' (see --help)" >&2; exit 1 ;;
   esac
   shift
@@ -31,11 +32,11 @@ done
 ./scripts/build.sh build
 py=/usr/bin/python3
 "$py" -c "import matplotlib, numpy" || { echo "scripts/studies.sh: $py lacks matplotlib/numpy" >&2; exit 1; }
-export VTGEAR=${VTGEAR:-$PWD/build/apps/vtgear}
+prog=${VTGEAR:-$PWD/build/apps/vtgear} # only for the version record; VTGEAR, when set, also selects the runner
 if [ -n "$quick" ]; then out=build/studies-quick; fig=$out/figures; else out=build/studies; fig=docs/figures; fi
 [ "$keep" -eq 1 ] || rm -rf "$out"
 mkdir -p "$out" "$fig"
-"$VTGEAR" version > "$out/vtgear-version.txt" 2>&1 || true
+"$prog" version > "$out/vtgear-version.txt" 2>&1 || true
 status=0
 start=$SECONDS
 mpirun_args=(-np "$mpi")

@@ -298,8 +298,8 @@ def main(argv=None):
     ap.add_argument("--write", help="Markdown file whose magnitude section is replaced")
     ap.add_argument("--print", action="store_true", help="print the table on stdout")
     ap.add_argument("--quick", action="store_true", help="the grid's short smoke-run variant (0.25 s)")
-    ap.add_argument("--jobs", type=int, default=None, help="parallel processes for --run")
-    ap.add_argument("--vtgear", help="the vtgear program (default $VTGEAR, then build/apps/vtgear)")
+    ap.add_argument("--jobs", type=int, default=None, help="cases at once for --run")
+    ap.add_argument("--vtgear", help="the vtgear program to run each case as a child process (default $VTGEAR; without either, the cases run through the Python package, vtgear.run, in threads)")
     ap.add_argument("--bands", nargs="+", metavar="CASE_DIR", help="print band RMS of these case folders")
     a = ap.parse_args(argv)
     try:

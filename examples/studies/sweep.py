@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Sweep runner of the paper's studies: run a grid of `vtgear run` cases in parallel, resumably.
+"""Sweep runner of the paper's studies: run a grid of cases of the coupled model in parallel, resumably.
 
 usage: sweep.py GRID.json [GRID.json ...] [--out DIR] [--vtgear PATH] [--jobs N] [--quick] [--quiet]
                 [--timeout S] [--list]
@@ -8,9 +8,10 @@ Each case runs in its own folder DIR/cases/<name>/ (name from speed, wheelset, e
 duration, integrator and a hash of extra --set overrides) and keeps summary.json, channels.csv, run.log
 and case.json (the inputs). A case is skipped when its summary.json exists and its recorded inputs match.
 Per study: DIR/<study>/summary.csv (one row per case), params.json and params.txt (the parameter set with
-the study's overrides), failed.txt. The vtgear program: --vtgear, else $VTGEAR, else build/apps/vtgear.
-Exit status 0 when every case ran, 1 on a bad grid or a missing program, 2 when some case failed.
-Standard library only.
+the study's overrides), failed.txt. The runner: the Python package (vtgear.run in --jobs threads; the library
+runs them in parallel) unless a vtgear program is given by --vtgear or $VTGEAR (one child process per case).
+Exit status 0 when every case ran, 1 on a bad grid, a missing program or no loadable package, 2 when some case
+failed. Standard library and the vtgear package.
 """
 import argparse
 import os
@@ -27,8 +28,8 @@ def main(argv=None):
     ap.add_argument("grids", nargs="+", help="grid files (JSON, see examples/studies/grids/)")
     ap.add_argument("--out", default=os.path.join(studylib.SOURCE_DIR, "build", "studies"),
                     help="output root (default build/studies)")
-    ap.add_argument("--vtgear", help="the vtgear program (default $VTGEAR, then build/apps/vtgear)")
-    ap.add_argument("--jobs", type=int, default=None, help="parallel processes (default os.cpu_count())")
+    ap.add_argument("--vtgear", help="the vtgear program to run each case as a child process (default $VTGEAR; without either, the cases run through the Python package, vtgear.run, in threads)")
+    ap.add_argument("--jobs", type=int, default=None, help="cases at once (default os.cpu_count())")
     ap.add_argument("--quick", action="store_true", help="the grids' coarse smoke-run variant")
     ap.add_argument("--quiet", action="store_true", help="no progress on stderr")
     ap.add_argument("--timeout", type=float, default=None, help="seconds after which a case is stopped")
