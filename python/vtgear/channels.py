@@ -157,8 +157,11 @@ def _typed_provenance(prov):
             pass
 
 
-_SUFFIX_UNITS = (("_rad_s2", "rad/s^2"), ("_m_s2", "m/s^2"), ("_m_s", "m/s"), ("_N_m", "N m"), ("_N", "N"),
-                 ("_Hz", "Hz"), ("_rad", "rad"), ("_s", "s"), ("_m", "m"))
+# The unit suffixes of docs/outputs.md ("Names, units and numbers"), the longer before the shorter they end in.
+_SUFFIX_UNITS = (("_N_s_per_m", "N s/m"), ("_N_per_m1_5", "N/m^1.5"), ("_N_per_m", "N/m"), ("_m_per_N", "m/N"),
+                 ("_rad_s2", "rad/s^2"), ("_rad_s", "rad/s"), ("_m_s2", "m/s^2"), ("_m_s", "m/s"),
+                 ("_kg_m2", "kg m^2"), ("_N_m", "N m"), ("_kmh", "km/h"), ("_deg", "deg"), ("_kg", "kg"),
+                 ("_Pa", "Pa"), ("_N", "N"), ("_Hz", "Hz"), ("_rad", "rad"), ("_s", "s"), ("_m", "m"))
 
 
 def unit_from_name(name):

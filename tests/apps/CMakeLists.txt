@@ -1,5 +1,6 @@
 vtg_add_py_test(cli_core test_cli_core.py)
 vtg_add_py_test(params_doc test_params_doc.py)
+vtg_add_py_test(cli_units test_cli_units.py)
 # vtgear-sweep (apps/sweep/): alone always; under mpirun (label mpi) when built with MPI.
 vtg_add_py_test(sweep test_sweep.py serial)
 set_property(TEST sweep APPEND PROPERTY ENVIRONMENT "VTG_SWEEP=$<TARGET_FILE:vtgear_sweep>")
