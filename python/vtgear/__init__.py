@@ -10,7 +10,8 @@
 
 Errors raise VtgError carrying the status code and the library's message (an unknown parameter key raises
 UnknownKeyError, both a VtgError and a KeyError). The subsystems: vtgear.hertz, creep, contact_geometry,
-mesh_stiffness, gear_rig, track_receptance, irregularity, wheelset_modes, signal (docs/python.md).
+mesh_stiffness, gear_rig, track_receptance, irregularity, wheelset_modes, signal (docs/python.md); vtgear.output
+writes channel files with their provenance, vtgear.channels reads them.
 """
 import collections.abc
 import ctypes
@@ -23,7 +24,7 @@ from ._version import __version__  # noqa: F401
 
 __all__ = ["channels", "run", "VtgError", "UnknownKeyError", "Context", "Params", "version", "abi_version",
            "build_id", "blas_provider", "has_hdf5", "registry", "__version__", "hertz", "creep", "contact_geometry",
-           "mesh_stiffness", "gear_rig", "track_receptance", "irregularity", "wheelset_modes", "signal"]
+           "mesh_stiffness", "gear_rig", "track_receptance", "irregularity", "wheelset_modes", "signal", "output"]
 
 _LIB = _lib.load()
 _lib.declare(_LIB, _lib.SIGNATURES)
@@ -227,4 +228,4 @@ class Params(collections.abc.Mapping):
 
 from .run import run, RunResult  # noqa: E402 - needs the classes above
 from . import (hertz, creep, contact_geometry, mesh_stiffness, gear_rig, track_receptance,  # noqa: E402,F401
-               irregularity, wheelset_modes, signal)
+               irregularity, wheelset_modes, signal, output)
