@@ -570,7 +570,7 @@ def _run_api(c, seed_key, d, timeout):
             with open(os.path.join(d, "run.json"), "w") as f:
                 json.dump(res.summary_object(call), f, separators=(",", ":"))
                 f.write("\n")
-        except (vt.VtgError, OSError, ValueError) as exc:
+        except Exception as exc:  # noqa: BLE001 - a failing case stops nothing (reported, rerun next time)
             log.write("%s\n" % exc)
             if deadline and time.time() > deadline:
                 return "failed", "vtgear.run timed out after %s s" % timeout

@@ -113,12 +113,12 @@ def read_binary(path, use_numpy=None):
     for line in header.split("\n"):
         if not line:
             continue
-        if line.startswith(("summary ", "parameter ")) and "=" in line:
-            _provenance_line(line, meta, prov, summary, params)
-        elif "\t" in line:
+        if "\t" in line:  # only column lines have a tab (the writer turns tabs in values into spaces)
             name, unit = line.split("\t", 1)
             names.append(name)
             units.append(unit)
+        elif line.startswith(("summary ", "parameter ")) and "=" in line:
+            _provenance_line(line, meta, prov, summary, params)
         elif "=" in line:
             key, value = line.split("=", 1)
             (meta if key in _BINARY_LAYOUT_KEYS else prov)[key] = value
