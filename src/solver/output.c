@@ -1,9 +1,11 @@
 /* Output channels of a system, the binary writer, statistics after a settling time (CSV, HDF5: output_write.c).
  * File layouts: include/vtgear/output.h and docs/outputs.md. */
+#define _POSIX_C_SOURCE 200809L /* open_memstream */
 #include <errno.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "core/atomic_file.h"
@@ -68,9 +70,31 @@ static void put_le64(unsigned char *b, double v)
   for (int i = 0; i < 8; ++i) b[i] = (unsigned char)(u >> (8 * i));
 }
 
-/* The binary layout (include/vtgear/output.h, docs/outputs.md): magic, header length, header text (rows, cols,
- * t0, sample_interval, the provenance lines, one name<TAB>unit line per column), then the float64 rows. The
- * header length is written after the header (measured with ftell: the atomic writer's file is seekable). */
+/* The header text of the binary layout (include/vtgear/output.h, docs/outputs.md): rows, cols, t0,
+ * sample_interval, the provenance lines, one name<TAB>unit line per column. Built in memory (its length comes
+ * first in the file, and the target may be a pipe); *text is malloc'ed. Returns 1, or 0 when out of memory. */
+static int binary_header(char **text, size_t *len, size_t rows, size_t cols, const char *const *names,
+                         const char *const *units, double t0, double sample_interval, const vtg__provenance *pv)
+{
+  *text = NULL;
+  *len = 0;
+  FILE *h = open_memstream(text, len);
+  if (!h) return 0;
+  char n1[40], n2[40];
+  vtg_format_double(t0, n1, sizeof n1);
+  vtg_format_double(sample_interval, n2, sizeof n2);
+  int ok = fprintf(h, "rows=%zu\ncols=%zu\nt0=%s\nsample_interval=%s\n", rows, cols + 1, n1, n2) > 0;
+  ok = ok && vtg__provenance_lines(h, pv, "", "\n") && fputs("t\ts\n", h) >= 0;
+  for (size_t c = 0; c < cols && ok; ++c)
+    ok = fprintf(h, "%s\t%s\n", names[c], units && units[c] ? units[c] : "") >= 0;
+  if (fclose(h) != 0) ok = 0;
+  if (!ok) {
+    free(*text);
+    *text = NULL;
+  }
+  return ok;
+}
+
 int vtg__output_write_binary(vtg_context *ctx, const char *fn, const char *path, size_t rows, size_t cols,
                              const double *data, const char *const *names, const char *const *units, double t0,
                              double sample_interval, const vtg__provenance *pv)
@@ -79,25 +103,26 @@ int vtg__output_write_binary(vtg_context *ctx, const char *fn, const char *path,
     if (strpbrk(names[c], "\t\n") || (units && units[c] && strpbrk(units[c], "\t\n")))
       return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: channel name or unit %zu ('%s') contains a tab or newline", fn, c,
                        names[c]);
+  char *header;
+  size_t hlen;
+  if (!binary_header(&header, &hlen, rows, cols, names, units, t0, sample_interval, pv))
+    return vtg__fail(ctx, VTG_E_NOMEM, "%s: out of memory for the header of '%s'", fn, path);
+  if (hlen > UINT32_MAX) {
+    free(header);
+    return vtg__fail(ctx, VTG_E_RANGE, "%s: header of %zu bytes exceeds the format's 4 GiB", fn, hlen);
+  }
   vtg__afile a;
   int rc = vtg__output_open(ctx, fn, path, "wb", &a);
-  if (rc) return rc;
+  if (rc) {
+    free(header);
+    return rc;
+  }
   FILE *f = a.f;
   errno = 0;
-  char n1[40], n2[40];
-  vtg_format_double(t0, n1, sizeof n1);
-  vtg_format_double(sample_interval, n2, sizeof n2);
-  unsigned char lb[8] = {0};
-  int ok = fwrite("VTGB0001", 1, 8, f) == 8 && fwrite(lb, 1, 4, f) == 4;
-  ok = ok && fprintf(f, "rows=%zu\ncols=%zu\nt0=%s\nsample_interval=%s\n", rows, cols + 1, n1, n2) > 0;
-  ok = ok && vtg__provenance_lines(f, pv, "", "\n") && fputs("t\ts\n", f) >= 0;
-  for (size_t c = 0; c < cols && ok; ++c)
-    ok = fprintf(f, "%s\t%s\n", names[c], units && units[c] ? units[c] : "") >= 0;
-  long end = ok ? ftell(f) : -1;
-  if (end < 12 || (unsigned long)(end - 12) > UINT32_MAX) ok = 0;
-  uint32_t hlen = ok ? (uint32_t)(end - 12) : 0;
-  for (int i = 0; i < 4; ++i) lb[i] = (unsigned char)(hlen >> (8 * i));
-  ok = ok && fseek(f, 8, SEEK_SET) == 0 && fwrite(lb, 1, 4, f) == 4 && fseek(f, end, SEEK_SET) == 0;
+  unsigned char lb[8];
+  for (int i = 0; i < 4; ++i) lb[i] = (unsigned char)((uint32_t)hlen >> (8 * i));
+  int ok = fwrite("VTGB0001", 1, 8, f) == 8 && fwrite(lb, 1, 4, f) == 4 && fwrite(header, 1, hlen, f) == hlen;
+  free(header);
   for (size_t r = 0; r < rows && ok; ++r) {
     put_le64(lb, t0 + (double)r * sample_interval);
     ok = fwrite(lb, 1, 8, f) == 8;

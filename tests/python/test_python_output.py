@@ -6,6 +6,7 @@ import os
 import re
 import struct
 import tempfile
+import threading
 
 import vtgear
 from harness import check, done, raises
@@ -63,6 +64,18 @@ with tempfile.TemporaryDirectory() as tmp, vtgear.Params() as p:
     check(tabbed == ["t\ts", "dmf_N\tN", "carbody.z\tm"] and lines[-1] == "" and lines[-2] == "carbody.z\tm",
           "vtgb: the only lines with a tab are the column lines, last in the header (%s)" % tabbed)
     check(len(blob) == 12 + hlen + 8 * 3 * 3, "vtgb: header length %d, then 3 x 3 float64" % hlen)
+
+    # a FIFO target (written directly, not through a temporary file): the same bytes as the file
+    fifo = os.path.join(tmp, "pipe.vtgb")
+    os.mkfifo(fifo)
+    got = []
+    reader = threading.Thread(target=lambda: got.append(open(fifo, "rb").read()))
+    reader.start()
+    output.write(fifo, names, cols, units=units, t0=5e-5, sample_interval=5e-5, params=p, command_line=cmd,
+                 summary=summary)
+    reader.join(10)
+    same = got and len(got[0]) == len(blob) and got[0][:12] == blob[:12] and got[0][-72:] == blob[-72:]
+    check(same, "vtgb into a FIFO: header length and data as in a file (%d bytes)" % (len(got[0]) if got else -1))
 
     # without a parameter set: version, ABI, build id, date, no parameters
     bare = os.path.join(tmp, "bare.vtgb")
