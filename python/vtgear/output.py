@@ -9,7 +9,6 @@ command line, every parameter of `params`, the summary figures).
 
 The format follows the file name (.csv, .vtgb, .h5) unless `format` ('csv', 'vtgb', 'h5') is given.
 """
-import ctypes
 import math
 
 from ._arrays import _np

@@ -10,7 +10,9 @@ The case is built as `vtgear run` builds it: the registry defaults, then the cas
 library's reference case vtg_vehicle_default_case), then the study flags, then every `set` assignment in order.
 """
 import ctypes
+import json
 import math
+import os
 import signal as _signal
 import threading
 import time
@@ -60,10 +62,9 @@ class RunResult:
 
     def write(self, out_dir, format="csv", command_line=None):
         """out_dir/channels.<csv|h5> and out_dir/summary.json as `vtgear run --out DIR [--format]` writes them
-        (docs/outputs.md; out_dir is made when missing): t from the end of the settling (the first row one sample interval after it), the
-        provenance with `command_line` (default: the run() call) and every parameter; summary.json last (a
-        summary.json on disk means both files are whole). Returns the two paths."""
-        import os
+        (docs/outputs.md; out_dir is made when missing): t from the end of the settling (the first row one sample
+        interval after it), the provenance with `command_line` (default: the run() call) and every parameter;
+        summary.json last (a summary.json on disk means both files are whole). Returns the two paths."""
         from . import output
         if format not in ("csv", "h5"):
             raise ValueError("format %r: expected 'csv' or 'h5'" % (format,))
@@ -106,6 +107,10 @@ class RunResult:
                              "date_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "parameters": params}
         return out
 
+    def __repr__(self):
+        return "RunResult(%d channels x %d rows, dmf_rms_N=%s)" % (
+            len(self.names), len(self.channels[self.names[0]]) if self.names else 0, self.summary.get("dmf_rms_N"))
+
 
 def _json_number(v):
     """A number as `vtgear run` writes it in JSON: a whole value as an integer, a non-finite one as null."""
@@ -116,8 +121,6 @@ def _json_number(v):
 
 
 def _write_json_atomic(path, obj):
-    import json
-    import os
     tmp = "%s.tmp-%d" % (path, os.getpid())
     try:
         with open(tmp, "w") as f:
@@ -131,9 +134,6 @@ def _write_json_atomic(path, obj):
             pass
         raise
 
-    def __repr__(self):
-        return "RunResult(%d channels x %d rows, dmf_rms_N=%s)" % (
-            len(self.names), len(self.channels[self.names[0]]) if self.names else 0, self.summary.get("dmf_rms_N"))
 
 
 def _columns(flat, rows, cols):

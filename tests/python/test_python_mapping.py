@@ -14,11 +14,12 @@ with vtgear.Params() as p:
     check(isinstance(p, collections.abc.Mapping), "Params is a collections.abc.Mapping")
     check("solver.dt" in p and "no.such.key" not in p and 3 not in p, "`in`: a registry key, not an unknown one "
           "or a non-string")
-    check(len(p) == len(keys) and list(p) == keys and list(p.keys()) == keys, "len and iteration: the %d registry "
-          "keys in registry order" % len(keys))
+    check(len(p) == len(keys) and list(p) == keys and list(p.keys()) == keys,
+          "len and iteration: the %d registry keys in registry order" % len(keys))
     raises(lambda: p["no.such.key"], KeyError, "an unknown key raises KeyError", contains="no.such.key")
     raises(lambda: p["no.such.key"], vtgear.VtgError, "... which is also a VtgError")
-    check(p.get("no.such.key", 42) == 42 and p.get("solver.dt") == vtgear.registry()[keys.index("solver.dt")]["default"],
+    dt_default = vtgear.registry()[keys.index("solver.dt")]["default"]
+    check(p.get("no.such.key", 42) == 42 and p.get("solver.dt") == dt_default,
           "Mapping.get: the default for an unknown key, the value for a known one")
     p["gear.backlash"] = 1.5e-4
     check(dict(p.items())["gear.backlash"] == 1.5e-4 and p.as_dict()["gear.backlash"] == 1.5e-4,
