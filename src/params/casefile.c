@@ -190,8 +190,11 @@ int vtg_params_save_file(const vtg_params *p, const char *path)
     const vtg_param_def *d = vtg__param_registry_entry(i);
     if (p->texts[i])
       fprintf(a.f, "%s = %s\n", d->key, p->texts[i]);
-    else
-      fprintf(a.f, "%s = %.17g\n", d->key, p->values[i]);
+    else {
+      char num[40];
+      vtg_format_double(p->values[i], num, sizeof num); /* shortest text that reads back to the same double */
+      fprintf(a.f, "%s = %s\n", d->key, num);
+    }
   }
   err = vtg__afile_commit(&a);
   if (err) return vtg__fail(p->ctx, VTG_E_IO, "error writing case file '%s' (%s)", path, strerror(err));
