@@ -1,10 +1,16 @@
-/* Real-time factor of the default coupled run (docs/vehicle.md §6.0: target >= 0.2 on one core): the embedded default case
- * of `vtgear run` (vtg_vehicle_default_case: 300 km/h, 100 um pinion eccentricity, German low-disturbance slab
- * track with the rails' bending branches only, dt 1e-5 s, flexible wheelsets), 0.1 s settling + DURATION s
- * recorded (first argument, default 0.5 s), and the same on the rigid track (second argument: slab, rigid or
- * both, default both). Prints figures only; no timed assertion (docs/performance.md). Set
- * OPENBLAS_NUM_THREADS=1 for one core. For a profile of the integration alone, record with
- * `perf record -k CLOCK_MONOTONIC` and pass the printed window to `perf report --time START,END`. */
+/* Real-time factor of the coupled run (docs/performance.md): the embedded default case of `vtgear run`
+ * (vtg_vehicle_default_case: 300 km/h, 100 um pinion eccentricity, German low-disturbance slab track with the
+ * rails' bending branches only, dt 1e-5 s, flexible wheelsets), 0.1 s settling + DURATION s recorded.
+ *
+ *   bench_realtime [DURATION [slab|rigid|both [SPEEDS [flexible|rigid|both [KEY=VALUE ...]]]]]
+ *
+ * DURATION in s (default 0.5), the track (default both), SPEEDS a comma list in km/h (default 300), the
+ * wheelset model (default flexible) and any registry assignments (e.g. track.rail.modes_torsion=400). A speed
+ * whose creep-damping step limit is below the fixed dt (docs/timestep.md) runs with vehicle.run.dt_policy =
+ * creep_limit; the dt used is printed. One line per case: wall time, CPU time of the integration, CPU per
+ * step, both factors. Prints figures only; no timed assertion. Set OPENBLAS_NUM_THREADS=1 for one core. For a
+ * profile of the integration alone, record with `perf record -k CLOCK_MONOTONIC` and pass the printed window
+ * to `perf report --time START,END`. */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,17 +18,42 @@
 #include <time.h>
 #include "vtgear/vtgear.h"
 
-static int one(const char *track, double duration)
+typedef struct {
+  const char *track, *wheelset;
+  double speed_kmh, duration;
+  int nset;
+  char **set;
+} bench_case;
+
+static int make_run(vtg_context *ctx, vtg_params *p, const bench_case *c, int creep_policy, vtg_vehicle_run **run)
+{
+  char wm[64];
+  snprintf(wm, sizeof wm, "wheelset.model=%s", c->wheelset);
+  if (vtg_vehicle_default_case(p) || vtg_params_assign(p, "vehicle.run.settle=0.1") || vtg_params_assign(p, wm))
+    return 1;
+  if (vtg_params_set_text(p, "vehicle.run.track", c->track) || vtg_params_set(p, "vehicle.run.duration", c->duration) ||
+      vtg_params_set(p, "vehicle.run.speed", c->speed_kmh / 3.6))
+    return 1;
+  if (creep_policy && vtg_params_assign(p, "vehicle.run.dt_policy=creep_limit")) return 1;
+  for (int i = 0; i < c->nset; ++i)
+    if (vtg_params_assign(p, c->set[i])) return 1;
+  return vtg_vehicle_run_create(ctx, p, run) != VTG_OK;
+}
+
+static int one(const bench_case *c)
 {
   vtg_context *ctx = NULL;
   vtg_params *p = NULL;
   vtg_vehicle_run *run = NULL;
-  int rc = 1;
-  if (vtg_context_create(&ctx) || vtg_params_create(ctx, &p) || vtg_vehicle_default_case(p) ||
-      vtg_params_assign(p, "vehicle.run.settle=0.1"))
-    goto out;
-  if (vtg_params_set_text(p, "vehicle.run.track", track) || vtg_params_set(p, "vehicle.run.duration", duration)) goto out;
-  if (vtg_vehicle_run_create(ctx, p, &run)) goto out;
+  int rc = 1, policy = 0;
+  if (vtg_context_create(&ctx) || vtg_params_create(ctx, &p)) goto out;
+  if (make_run(ctx, p, c, 0, &run)) {
+    /* the fixed dt above this speed's creep-damping limit: the run's own choice of a stable step */
+    vtg_params_destroy(p);
+    p = NULL;
+    policy = 1;
+    if (vtg_params_create(ctx, &p) || make_run(ctx, p, c, 1, &run)) goto out;
+  }
   struct timespec m0, m1;
   clock_gettime(CLOCK_MONOTONIC, &m0);
   clock_t c0 = clock(); /* CPU time of the integration: steadier than wall time on a shared machine */
@@ -32,11 +63,14 @@ static int one(const char *track, double duration)
   vtg_vehicle_run_summary(run, "wall_time_s", &wall);
   vtg_vehicle_run_summary(run, "realtime_factor", &rtf);
   vtg_vehicle_run_summary(run, "dt_s", &dt);
-  printf("%-6s track: %.2f s simulated (0.1 s settling) in %.2f s wall, %.2f s CPU (%.1f us CPU per step): "
-         "real-time factor %.4f wall, %.4f CPU (target 0.2)\n",
-         track, 0.1 + duration, wall, cpu, 1e6 * cpu * dt / (0.1 + duration), rtf, (0.1 + duration) / cpu);
-  printf("%-6s integration window (CLOCK_MONOTONIC, for perf report --time): %ld.%06ld,%ld.%06ld\n", track,
+  double sim = 0.1 + c->duration;
+  printf("%-5s track, %-8s wheelsets, %3.0f km/h, dt %.3g s%s: %.2f s simulated in %.2f s wall, %.2f s CPU "
+         "(%.1f us CPU per step): real-time factor %.4f wall, %.4f CPU\n",
+         c->track, c->wheelset, c->speed_kmh, dt, policy ? " (creep_limit)" : "", sim, wall, cpu, 1e6 * cpu * dt / sim,
+         rtf, sim / cpu);
+  printf("      integration window (CLOCK_MONOTONIC, for perf report --time): %ld.%06ld,%ld.%06ld\n",
          (long)m0.tv_sec, m0.tv_nsec / 1000, (long)m1.tv_sec, m1.tv_nsec / 1000);
+  fflush(stdout);
   rc = 0;
 out:
   if (rc) fprintf(stderr, "bench_realtime: %s\n", vtg_context_last_message(ctx));
@@ -46,16 +80,45 @@ out:
   return rc;
 }
 
+static int pick(const char *arg, const char *a, const char *b, int *first, int *second)
+{
+  int both = strcmp(arg, "both") == 0;
+  *first = both || strcmp(arg, a) == 0;
+  *second = both || strcmp(arg, b) == 0;
+  return *first || *second;
+}
+
 int main(int argc, char **argv)
 {
   double duration = argc > 1 ? atof(argv[1]) : 0.5;
   if (!(duration > 0)) duration = 0.5;
-  const char *which = argc > 2 ? argv[2] : "both";
-  int both = strcmp(which, "both") == 0, slab = both || strcmp(which, "slab") == 0;
-  int rigid = both || strcmp(which, "rigid") == 0;
-  if (!slab && !rigid) {
-    fprintf(stderr, "bench_realtime: second argument '%s' is not slab, rigid or both\n", which);
+  const char *which = argc > 2 ? argv[2] : "both", *speeds = argc > 3 ? argv[3] : "300";
+  const char *wsm = argc > 4 ? argv[4] : "flexible";
+  int slab, rigid, flex, rws;
+  if (!pick(which, "slab", "rigid", &slab, &rigid)) {
+    fprintf(stderr, "bench_realtime: track '%s' is not slab, rigid or both\n", which);
     return 2;
   }
-  return (slab ? one("slab", duration) : 0) | (rigid ? one("rigid", duration) : 0);
+  if (!pick(wsm, "flexible", "rigid", &flex, &rws)) {
+    fprintf(stderr, "bench_realtime: wheelset model '%s' is not flexible, rigid or both\n", wsm);
+    return 2;
+  }
+  bench_case c = {NULL, NULL, 0, duration, argc > 5 ? argc - 5 : 0, argv + 5};
+  int rc = 0;
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", speeds);
+  for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+    c.speed_kmh = atof(tok);
+    if (!(c.speed_kmh > 0)) {
+      fprintf(stderr, "bench_realtime: speed '%s' km/h is not positive\n", tok);
+      return 2;
+    }
+    for (int w = 0; w < 2; ++w) {
+      if (!(w == 0 ? flex : rws)) continue;
+      c.wheelset = w == 0 ? "flexible" : "rigid";
+      if (slab) c.track = "slab", rc |= one(&c);
+      if (rigid) c.track = "rigid", rc |= one(&c);
+    }
+  }
+  return rc;
 }

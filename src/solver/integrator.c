@@ -8,6 +8,7 @@
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_poly.h>
 
+#include "core/clones.h"
 #include "core/internal.h"
 #include "params/param_def.h"
 #include "solver/anderson.h"
@@ -282,6 +283,18 @@ static int accept(vtg_integrator *it, const char *fn)
   return finish_step(it, fn);
 }
 
+/* The predictor of zhai_step below, X_{n+1} and V_{n+1}, element-wise (compiled for AVX2 and baseline x86-64,
+ * the same numbers either way: src/core/clones.h, docs/performance.md). */
+VTG__CLONES static void zhai_predict(size_t n, const double *restrict q, const double *restrict v,
+                                     const double *restrict a, const double *restrict ap, double dt, double ca,
+                                     double cp, double da, double dp, double *restrict qn, double *restrict vn)
+{
+  for (size_t i = 0; i < n; ++i) {
+    qn[i] = q[i] + v[i] * dt + (ca * a[i] - cp * ap[i]);
+    vn[i] = v[i] + (da * a[i] - dp * ap[i]);
+  }
+}
+
 /* Zhai W.M., IJNME 39 (1996) 4199-4214 (docs/solver.md, Integrators):
  *   X_{n+1} = X_n + V_n dt + (1/2 + psi) A_n dt^2 - psi A_{n-1} dt^2
  *   V_{n+1} = V_n + (1 + phi) A_n dt - phi A_{n-1} dt
@@ -297,11 +310,7 @@ static int zhai_step(vtg_integrator *it, const char *fn)
   if (it->have_hist) {
     /* coefficients hoisted out of the loop (same formulas) */
     const double ca = (0.5 + psi) * dt2, cp = psi * dt2, da = (1.0 + phi) * dt, dp = phi * dt;
-    double *restrict qn = it->qn, *restrict vn = it->vn;
-    for (i = 0; i < n; ++i) {
-      qn[i] = q[i] + v[i] * dt + (ca * a[i] - cp * ap[i]);
-      vn[i] = v[i] + (da * a[i] - dp * ap[i]);
-    }
+    zhai_predict(n, q, v, a, ap, dt, ca, cp, da, dp, it->qn, it->vn);
     for (i = 0; i < ns; ++i) it->sn[i] = sys->s[i] + ((1.0 + phi) * sys->sdot[i] - phi * it->sd_prev[i]) * dt;
   } else {
     for (i = 0; i < n; ++i) {

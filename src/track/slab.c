@@ -38,6 +38,120 @@ static void beam_integrals(const gsl_integration_glfixed_table *tab, size_t nb, 
     }
 }
 
+/* Parity class of the basis product X_m(x) Y_n(y): free-free beam function i is even about the centre for even
+ * i (translation, first elastic, ...) and odd for odd i, so K and M couple only products of the same class
+ * (m mod 2, n mod 2). */
+static size_t basis_class(size_t r, size_t by) { return (r / by % 2) * 2 + r % by % 2; }
+
+/* Shape and dw/dy at (x, y) of the mode with Ritz coefficients a (index m by + n), times sg. */
+static void mode_at(const vtg__slab_spec *sp, size_t bx, size_t by, const double *a, double sg, double x, double y,
+                    double *w, double *t)
+{
+  double sw = 0, st = 0;
+  for (size_t m = 0; m < bx; ++m) {
+    double X, dX, ddX;
+    vtg__ff_beam(m, sp->len, x, &X, &dX, &ddX);
+    for (size_t n = 0; n < by; ++n) {
+      double Y, dY, ddY;
+      vtg__ff_beam(n, sp->wid, y, &Y, &dY, &ddY);
+      sw += a[m * by + n] * X * Y;
+      st += a[m * by + n] * X * dY;
+    }
+  }
+  *w = sg * sw;
+  *t = sg * st;
+}
+
+/* K a = omega^2 M a solved per parity class (4 problems of about nb/4, LAPACK dsygvd): every mode has a definite
+ * parity in x and y, also where modes of two classes are (nearly) degenerate, which the slab coupling uses
+ * (track.c, slab_seats). The modes below the cut-off are stored in ascending frequency with their class
+ * (res->cls; res->ncls counts them). K and Mm (nb x nb, row-major, symmetric) are used as workspace. */
+static int class_modes(vtg_context *ctx, const vtg__slab_spec *sp, size_t bx, size_t by, double *K, double *Mm,
+                       size_t npts, const double *px, const double *py, vtg__slab_result *res)
+{
+  const char *fn = "vtg_track_create";
+  size_t nb = bx * by;
+  double rho_h = sp->rho * sp->h, w_mortar2 = sp->k_mortar / rho_h, wc = 2.0 * M_PI * sp->cutoff_Hz;
+  double *Kc = vtg__calloc(ctx, nb * nb, sizeof(double)), *Mc = vtg__calloc(ctx, nb * nb, sizeof(double));
+  double *w = vtg__calloc(ctx, nb, sizeof(double)), *vec = vtg__calloc(ctx, nb * nb, sizeof(double));
+  double *val = vtg__calloc(ctx, nb, sizeof(double));
+  size_t *idx = vtg__calloc(ctx, nb, sizeof(size_t));
+  int rc = VTG_OK;
+  if (!Kc || !Mc || !w || !vec || !val || !idx) {
+    rc = vtg__fail(ctx, VTG_E_NOMEM, "%s: slab Ritz matrices (%zu functions)", fn, nb);
+    goto done;
+  }
+  size_t keep = 0;
+  double w2_low = INFINITY;
+  for (size_t c = 0; c < 4; ++c) { /* the kept eigenpairs of every class, in class order */
+    size_t nc = 0;
+    for (size_t r = 0; r < nb; ++r)
+      if (basis_class(r, by) == c) idx[nc++] = r;
+    if (nc == 0) continue;
+    for (size_t i = 0; i < nc; ++i)
+      for (size_t j = 0; j < nc; ++j) {
+        Kc[i * nc + j] = K[idx[i] * nb + idx[j]];
+        Mc[i * nc + j] = Mm[idx[i] * nb + idx[j]];
+      }
+    int info = 0;
+    if ((rc = vtg__dsygvd(ctx, nc, Kc, Mc, w, &info))) goto done;
+    if (info != 0) {
+      rc = vtg__fail(ctx, VTG_E_NUMERIC, "%s: slab plate eigenproblem (dsygvd) failed, info = %d", fn, info);
+      goto done;
+    }
+    res->ncls[c] = 0;
+    for (size_t j = 0; j < nc; ++j) { /* Kc: eigenvector j at Kc[j nc ..], M-normalised */
+      double w2 = (w[j] > 0 ? w[j] : 0.0) + w_mortar2;
+      if (w2 < w2_low) w2_low = w2;
+      if (sqrt(w2) > wc) continue;
+      memset(vec + keep * nb, 0, nb * sizeof(double));
+      for (size_t i = 0; i < nc; ++i) vec[keep * nb + idx[i]] = Kc[j * nc + i];
+      val[keep++] = w[j];
+      ++res->ncls[c];
+    }
+  }
+  if (keep == 0) {
+    rc = vtg__fail(ctx, VTG_E_RANGE, "%s: no slab mode below track.slab.cutoff_Hz = %g Hz (lowest %g Hz)", fn,
+                   sp->cutoff_Hz, sqrt(w2_low) / (2 * M_PI));
+    goto done;
+  }
+  res->ns = keep;
+  res->w2 = vtg__calloc(ctx, keep, sizeof(double));
+  res->wplate = vtg__calloc(ctx, keep, sizeof(double));
+  res->W = vtg__calloc(ctx, npts * keep, sizeof(double));
+  res->T = vtg__calloc(ctx, npts * keep, sizeof(double));
+  res->cls = vtg__calloc(ctx, keep, 1);
+  if (!res->w2 || !res->W || !res->T || !res->wplate || !res->cls) {
+    rc = vtg__fail(ctx, VTG_E_NOMEM, "%s: slab modes", fn);
+    goto done;
+  }
+  /* ascending frequency over all classes (insertion sort of the collected order; ties keep the class order) */
+  for (size_t j = 0; j < keep; ++j) idx[j] = j;
+  for (size_t j = 1; j < keep; ++j)
+    for (size_t i = j; i > 0 && val[idx[i]] < val[idx[i - 1]]; --i) {
+      size_t tmp = idx[i];
+      idx[i] = idx[i - 1], idx[i - 1] = tmp;
+    }
+  for (size_t j = 0; j < keep; ++j) {
+    size_t src = idx[j], c = 0;
+    for (size_t acc = res->ncls[0]; src >= acc; acc += res->ncls[++c]) {
+    }
+    res->cls[j] = (unsigned char)c;
+    res->w2[j] = (val[src] > 0 ? val[src] : 0.0) + w_mortar2;
+    res->wplate[j] = val[src] > 0 ? sqrt(val[src]) : 0.0;
+    const double *v = vec + src * nb;
+    /* sign convention: the largest coefficient positive (deterministic shapes) */
+    size_t imax = 0;
+    for (size_t r = 1; r < nb; ++r)
+      if (fabs(v[r]) > fabs(v[imax])) imax = r;
+    double sg = v[imax] < 0 ? -1.0 : 1.0;
+    for (size_t p = 0; p < npts; ++p) mode_at(sp, bx, by, v, sg, px[p], py[p], &res->W[p * keep + j], &res->T[p * keep + j]);
+  }
+done:
+  vtg__free(Kc), vtg__free(Mc), vtg__free(w), vtg__free(vec), vtg__free(val), vtg__free(idx);
+  return rc;
+}
+
 int vtg__slab_modes(vtg_context *ctx, const vtg__slab_spec *sp, size_t npts, const double *px, const double *py,
                     vtg__slab_result *res)
 {
@@ -53,9 +167,8 @@ int vtg__slab_modes(vtg_context *ctx, const vtg__slab_spec *sp, size_t npts, con
   double *vals = vtg__calloc(ctx, nq * nmax * 3, sizeof(double));
   double *K = vtg__calloc(ctx, nb * nb, sizeof(double));
   double *Mm = vtg__calloc(ctx, nb * nb, sizeof(double));
-  double *w = vtg__calloc(ctx, nb, sizeof(double));
   memset(res, 0, sizeof *res);
-  if (!tab || !Ix || !Iy || !vals || !K || !Mm || !w) {
+  if (!tab || !Ix || !Iy || !vals || !K || !Mm) {
     rc = vtg__fail(ctx, VTG_E_NOMEM, "%s: slab Ritz matrices (%zu functions)", fn, nb);
     goto done;
   }
@@ -81,64 +194,7 @@ int vtg__slab_modes(vtg_context *ctx, const vtg__slab_spec *sp, size_t npts, con
       K[r * nb + s] = K[s * nb + r] = a;
       Mm[r * nb + s] = Mm[s * nb + r] = b;
     }
-  {
-    int info = 0;
-    if ((rc = vtg__dsygvd(ctx, nb, K, Mm, w, &info))) goto done;
-    if (info != 0) {
-      rc = vtg__fail(ctx, VTG_E_NUMERIC, "%s: slab plate eigenproblem (dsygvd) failed, info = %d", fn, info);
-      goto done;
-    }
-  }
-  /* K now holds the eigenvectors column-major: vector j at K[j*nb .. j*nb+nb-1], M-normalised. */
-  double w_mortar2 = sp->k_mortar / rho_h, wc = 2.0 * M_PI * sp->cutoff_Hz;
-  size_t keep = 0;
-  for (size_t j = 0; j < nb; ++j) {
-    double w2 = (w[j] > 0 ? w[j] : 0.0) + w_mortar2;
-    if (sqrt(w2) <= wc) ++keep;
-  }
-  if (keep == 0) {
-    rc = vtg__fail(ctx, VTG_E_RANGE, "%s: no slab mode below track.slab.cutoff_Hz = %g Hz (lowest %g Hz)", fn,
-                   sp->cutoff_Hz, sqrt(w_mortar2 + (w[0] > 0 ? w[0] : 0)) / (2 * M_PI));
-    goto done;
-  }
-  res->ns = keep;
-  res->w2 = vtg__calloc(ctx, keep, sizeof(double));
-  res->wplate = vtg__calloc(ctx, keep, sizeof(double));
-  res->W = vtg__calloc(ctx, npts * keep, sizeof(double));
-  res->T = vtg__calloc(ctx, npts * keep, sizeof(double));
-  if (!res->w2 || !res->W || !res->T || !res->wplate) {
-    rc = vtg__fail(ctx, VTG_E_NOMEM, "%s: slab modes", fn);
-    goto done;
-  }
-  keep = 0;
-  for (size_t j = 0; j < nb; ++j) {
-    double w2 = (w[j] > 0 ? w[j] : 0.0) + w_mortar2;
-    if (sqrt(w2) > wc) continue;
-    res->w2[keep] = w2;
-    res->wplate[keep] = w[j] > 0 ? sqrt(w[j]) : 0.0;
-    const double *a = K + j * nb;
-    /* sign convention: the largest coefficient positive (deterministic shapes) */
-    size_t imax = 0;
-    for (size_t r = 1; r < nb; ++r)
-      if (fabs(a[r]) > fabs(a[imax])) imax = r;
-    double sg = a[imax] < 0 ? -1.0 : 1.0;
-    for (size_t p = 0; p < npts; ++p) {
-      double sw = 0, st = 0;
-      for (size_t m = 0; m < bx; ++m) {
-        double X, dX, ddX;
-        vtg__ff_beam(m, sp->len, px[p], &X, &dX, &ddX);
-        for (size_t n = 0; n < by; ++n) {
-          double Y, dY, ddY;
-          vtg__ff_beam(n, sp->wid, py[p], &Y, &dY, &ddY);
-          sw += a[m * by + n] * X * Y;
-          st += a[m * by + n] * X * dY;
-        }
-      }
-      res->W[p * res->ns + keep] = sg * sw;
-      res->T[p * res->ns + keep] = sg * st;
-    }
-    ++keep;
-  }
+  rc = class_modes(ctx, sp, bx, by, K, Mm, npts, px, py, res);
 done:
   if (tab) gsl_integration_glfixed_table_free(tab);
   vtg__free(Ix);
@@ -146,7 +202,6 @@ done:
   vtg__free(vals);
   vtg__free(K);
   vtg__free(Mm);
-  vtg__free(w);
   if (rc) vtg__slab_result_free(res);
   return rc;
 }
@@ -157,5 +212,6 @@ void vtg__slab_result_free(vtg__slab_result *r)
   vtg__free(r->wplate);
   vtg__free(r->W);
   vtg__free(r->T);
+  vtg__free(r->cls);
   memset(r, 0, sizeof *r);
 }

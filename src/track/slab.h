@@ -12,8 +12,10 @@ typedef struct {
   double k_mortar; /* N/m^3 */
 } vtg__slab_spec;
 
-typedef struct {
+typedef struct vtg__slab_result {
   size_t ns;
+  size_t ncls[4];     /* modes per parity class about the slab centre, 2 (x odd) + (y odd) */
+  unsigned char *cls; /* [ns]: each mode's class */
   double *w2;     /* omega^2 on the mortar (rad^2/s^2) */
   double *wplate; /* free-plate omega (rad/s), 0 for the rigid modes */
   double *W, *T;  /* [npts][ns] shape and dw/dy at the points, unit modal mass */

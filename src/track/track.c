@@ -2,7 +2,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <cblas.h>
 #include "core/clones.h"
 #include "core/internal.h"
 #include "params/param_def.h"
@@ -60,7 +59,7 @@ void vtg_track_destroy(vtg_track *t)
   vtg__free(t->sys_f), vtg__free(t->sys_q), vtg__free(t->sys_qd);
   vtg__free(t->fold_s), vtg__free(t->kplus), vtg__free(t->fold_sz), vtg__free(t->fold_sy);
   vtg__free(t->gz), vtg__free(t->gy), vtg__free(t->cache_w);
-  vtg__free(t->seat_wt), vtg__free(t->slab_y), vtg__free(t->slab_yd), vtg__free(t->slab_F);
+  vtg__free(t->seat_a), vtg__free(t->seat_at), vtg__free(t->slab_y), vtg__free(t->slab_yd), vtg__free(t->slab_F);
   vtg__free(t);
 }
 
@@ -262,11 +261,11 @@ int vtg_track_create(vtg_context *ctx, const vtg_params *params, vtg_track **out
     vtg_track_destroy(t);
     return rc;
   }
-  t->ns = sr.ns;
-  t->slab_w2 = sr.w2;
-  t->seat_w = sr.W;
-  t->seat_t = sr.T;
-  vtg__free(sr.wplate);
+  rc = vtg__slab_seats_init(t, &sr);
+  if (rc) {
+    vtg_track_destroy(t);
+    return rc;
+  }
   t->slab_len = sp.len, t->slab_wid = sp.wid, t->slab_rho_h = sp.rho * sp.h;
   t->slab_mass = t->slab_rho_h * sp.len * sp.wid;
   t->slab_jz = t->slab_mass * (sp.len * sp.len + sp.wid * sp.wid) / 12.0;
@@ -316,22 +315,15 @@ int vtg_track_create(vtg_context *ctx, const vtg_params *params, vtg_track **out
     vtg_track_destroy(t);
     return VTG_E_NOMEM;
   }
-  /* seat shapes stacked [W; T] (4 nf x ns, row-major), shared by every slab: the slab coupling is
-   * three dgemm per call over all slabs at once */
+  /* seat motions and forces of every slab, [4 nf][nslab] (slab_coupling.c) */
   size_t ns4 = 4 * t->nf;
-  t->seat_wt = vtg__calloc(ctx, ns4 * t->ns, sizeof(double));
   t->slab_y = vtg__calloc(ctx, ns4 * t->nslab, sizeof(double));
   t->slab_yd = vtg__calloc(ctx, ns4 * t->nslab, sizeof(double));
   t->slab_F = vtg__calloc(ctx, ns4 * t->nslab, sizeof(double));
-  if (!t->seat_wt || !t->slab_y || !t->slab_yd || !t->slab_F) {
+  if (!t->slab_y || !t->slab_yd || !t->slab_F) {
     vtg_track_destroy(t);
     return VTG_E_NOMEM;
   }
-  for (size_t pnt = 0; pnt < 2 * t->nf; ++pnt)
-    for (size_t m = 0; m < t->ns; ++m) {
-      t->seat_wt[pnt * t->ns + m] = t->seat_w[pnt * t->ns + m];
-      t->seat_wt[(2 * t->nf + pnt) * t->ns + m] = t->seat_t[pnt * t->ns + m];
-    }
   /* sign of mode k+1 on its DST bin (sin(pi k i/M) folds onto 1..M-1; the bins: fold_add); 0 when it vanishes */
   t->fold_s = vtg__calloc(ctx, t->Nmax, sizeof(double));
   t->kplus = vtg__calloc(ctx, t->Nmax, sizeof(double));
@@ -574,11 +566,7 @@ void vtg__track_forces(vtg_track *t, const double *q, const double *qd, double *
     else if (modal == 0)
       memset(f + o, 0, ns * sizeof(double));
   }
-  vtg__blas_serial_begin(); /* one BLAS thread: results independent of OPENBLAS_NUM_THREADS */
-  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)(2 * np2), (int)nsl, (int)ns, 1.0, t->seat_wt, (int)ns,
-              q + t->o_slab, (int)ss, 0.0, t->slab_y, (int)nsl);
-  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)(2 * np2), (int)nsl, (int)ns, 1.0, t->seat_wt, (int)ns,
-              qd + t->o_slab, (int)ss, 0.0, t->slab_yd, (int)nsl);
+  vtg__slab_seat_motion(t, q, qd);
   for (size_t sl = 0; sl < nsl; ++sl) {
     size_t o = t->o_slab + sl * ss;
     const double *p = q + o, *pd = qd + o;
@@ -614,9 +602,7 @@ void vtg__track_forces(vtg_track *t, const double *q, const double *qd, double *
       f[o + ns + 1] = fw;
     }
   }
-  cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)nsl, (int)ns, (int)(2 * np2), -1.0, t->slab_F, (int)nsl,
-              t->seat_wt, (int)ns, 1.0, f + t->o_slab, (int)ss);
-  vtg__blas_serial_end();
+  vtg__slab_seat_forces(t, f);
   for (int r = 0; r < 2; ++r) {
     size_t base = r * t->rail_size;
     fasteners_to_modal(t, t->Fz + r * M, Nz, t->fold_sz, t->cZ, f + base + t->o_zq);

@@ -94,7 +94,9 @@ struct vtg_track {
   double *slab_w2, *slab_c; /* ns: omega^2 (plate + mortar), damping per unit modal mass */
   double *seat_w, *seat_t;  /* [nf][2][ns]: mode shape and dw/dy at the rail seats */
   double *seat_dx;          /* [nf]: fastener x relative to the slab centre */
-  double *seat_wt;          /* [4 nf][ns]: W rows then T rows (for dgemm) */
+  size_t nh, cls_off[5];    /* slab_coupling.c: seats of a quarter, ceil(nf/2); modes of parity class c at
+                             * cls_off[c] .. cls_off[c+1] (the slab modes are stored class by class) */
+  double *seat_a, *seat_at; /* per class [nc][2 nh] and [2 nh][nc]: W and dw/dy at the quarter's seats */
   double *slab_y, *slab_yd, *slab_F; /* [4 nf][nslab] seat motions and seat forces */
   double lat_k, lat_c, yaw_k, yaw_c; /* per unit modal mass */
   size_t n;
@@ -122,6 +124,13 @@ struct vtg_track {
   size_t sys_first, sys_n;
   double *sys_f, *sys_q, *sys_qd;
 };
+
+/* slab_coupling.c: the slab modes (class by class) and seat tables from the plate modes (sr is consumed); the
+ * seat motions slab_y, slab_yd from q, qd; f_slab -= the seat shapes times slab_F. */
+struct vtg__slab_result;
+int vtg__slab_seats_init(vtg_track *t, struct vtg__slab_result *sr);
+void vtg__slab_seat_motion(vtg_track *t, const double *q, const double *qd);
+void vtg__slab_seat_forces(vtg_track *t, double *f);
 
 /* Internal forces; modal = 0: fastener coupling only (the system applies the modal diagonal). */
 void vtg__track_forces(vtg_track *t, const double *q, const double *qd, double *f, int modal);
