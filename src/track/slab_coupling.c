@@ -20,18 +20,22 @@ static double seat_sign(size_t c, int mirror_x, int r, int tr)
   return (r == 1 && y_odd) ? -s : s;
 }
 
+/* rows per class: W at the quarter's nh seats, then dw/dy, padded with zero rows to whole 4-double vectors */
+static size_t seat_rows(size_t nh) { return (2 * nh + 3) / 4 * 4; }
+
 int vtg__slab_seats_init(vtg_track *t, vtg__slab_result *sr)
 {
   vtg_context *ctx = t->ctx;
-  size_t ns = sr->ns, np = 2 * t->nf, nh = (t->nf + 1) / 2, R = 2 * nh;
+  size_t ns = sr->ns, np = 2 * t->nf, nh = (t->nf + 1) / 2, R = seat_rows(nh);
   size_t *perm = vtg__calloc(ctx, ns, sizeof(size_t));
   t->slab_w2 = vtg__calloc(ctx, ns, sizeof(double));
   t->seat_w = vtg__calloc(ctx, np * ns, sizeof(double));
   t->seat_t = vtg__calloc(ctx, np * ns, sizeof(double));
   t->seat_a = vtg__calloc(ctx, R * ns, sizeof(double));
   t->seat_at = vtg__calloc(ctx, R * ns, sizeof(double));
+  t->seat_sg = vtg__calloc(ctx, 16 * t->nf, sizeof(double));
   int rc = VTG_OK;
-  if (!perm || !t->slab_w2 || !t->seat_w || !t->seat_t || !t->seat_a || !t->seat_at) {
+  if (!perm || !t->slab_w2 || !t->seat_w || !t->seat_t || !t->seat_a || !t->seat_at || !t->seat_sg) {
     rc = VTG_E_NOMEM;
     goto done;
   }
@@ -44,6 +48,10 @@ int vtg__slab_seats_init(vtg_track *t, vtg__slab_result *sr)
     t->cls_off[c + 1] = k;
   }
   t->ns = ns, t->nh = nh;
+  for (size_t j = 0; j < t->nf; ++j) /* signs against the quarter's seats */
+    for (int r = 0; r < 2; ++r)
+      for (size_t c = 0; c < 4; ++c)
+        for (int tr = 0; tr < 2; ++tr) t->seat_sg[((j * 2 + r) * 4 + c) * 2 + tr] = seat_sign(c, j > t->nf - 1 - j, r, tr);
   for (size_t m = 0; m < ns; ++m) {
     size_t s = perm[m];
     t->slab_w2[m] = sr->w2[s];
@@ -70,18 +78,22 @@ done:
   return rc;
 }
 
-/* y[row] = sum_m x_m a[m R + row] over the nc modes of a class: rows in the inner loop (vectorised, no
- * reassociated sum). */
+/* 4 doubles per vector, loaded unaligned (as in point_sums.c): AVX2 or two SSE2 halves, the same lane arithmetic */
+typedef double v4d __attribute__((vector_size(32), aligned(8), may_alias));
+#define ld(p) (*(const v4d *)(p))
+
+/* y[row] = sum_m x_m a[m R + row] over the nc modes of a class, 4 rows per vector (R a multiple of 4) */
 VTG__CLONES static void class_rows(size_t nc, size_t R, const double *restrict a, const double *restrict x,
                                    const double *restrict xd, double *restrict y, double *restrict yd)
 {
-  for (size_t r = 0; r < R; ++r) y[r] = 0.0, yd[r] = 0.0;
-  for (size_t m = 0; m < nc; ++m) {
-    const double xm = x[m], xdm = xd[m], *restrict am = a + m * R;
-    for (size_t r = 0; r < R; ++r) {
-      y[r] += xm * am[r];
-      yd[r] += xdm * am[r];
+  for (size_t b = 0; b < R; b += 4) {
+    v4d s = {0, 0, 0, 0}, sd = s;
+    for (size_t m = 0; m < nc; ++m) {
+      const v4d am = ld(a + m * R + b);
+      s += x[m] * am;
+      sd += xd[m] * am;
     }
+    for (int l = 0; l < 4; ++l) y[b + l] = s[l], yd[b + l] = sd[l];
   }
 }
 
@@ -95,11 +107,11 @@ VTG__CLONES static void class_back(size_t nc, size_t R, const double *restrict a
   }
 }
 
-#define VTG__SEAT_ROWS 64 /* 2 ceil(nf/2) <= 40 (track.slab.fasteners <= 40) */
+#define VTG__SEAT_ROWS 44 /* seat_rows(ceil(nf/2)) <= 40 (track.slab.fasteners <= 40) */
 
 void vtg__slab_seat_motion(vtg_track *t, const double *q, const double *qd)
 {
-  size_t nsl = t->nslab, ss = t->slab_size, nf = t->nf, nh = t->nh, R = 2 * nh, np2 = 2 * nf;
+  size_t nsl = t->nslab, ss = t->slab_size, nf = t->nf, nh = t->nh, R = seat_rows(nh), np2 = 2 * nf;
   double y[4][VTG__SEAT_ROWS], yd[4][VTG__SEAT_ROWS];
   for (size_t sl = 0; sl < nsl; ++sl) {
     size_t o = t->o_slab + sl * ss;
@@ -112,8 +124,9 @@ void vtg__slab_seat_motion(vtg_track *t, const double *q, const double *qd)
       size_t jh = mx ? nf - 1 - j : j;
       for (int r = 0; r < 2; ++r) {
         double zs = 0, zds = 0, ts = 0, tds = 0;
+        const double *sg = t->seat_sg + (j * 2 + r) * 8;
         for (size_t c = 0; c < 4; ++c) {
-          double sw = seat_sign(c, mx, r, 0), st = seat_sign(c, mx, r, 1);
+          double sw = sg[2 * c], st = sg[2 * c + 1];
           zs += sw * y[c][jh], zds += sw * yd[c][jh];
           ts += st * y[c][nh + jh], tds += st * yd[c][nh + jh];
         }
@@ -126,7 +139,7 @@ void vtg__slab_seat_motion(vtg_track *t, const double *q, const double *qd)
 
 void vtg__slab_seat_forces(vtg_track *t, double *f)
 {
-  size_t nsl = t->nslab, ss = t->slab_size, nf = t->nf, nh = t->nh, R = 2 * nh, np2 = 2 * nf;
+  size_t nsl = t->nslab, ss = t->slab_size, nf = t->nf, nh = t->nh, R = seat_rows(nh), np2 = 2 * nf;
   double g[4][VTG__SEAT_ROWS];
   for (size_t sl = 0; sl < nsl; ++sl) {
     memset(g, 0, sizeof g);
@@ -135,16 +148,17 @@ void vtg__slab_seat_forces(vtg_track *t, double *f)
       size_t jh = mx ? nf - 1 - j : j;
       for (int r = 0; r < 2; ++r) {
         double Fz = t->slab_F[(2 * j + r) * nsl + sl], Mb = t->slab_F[(np2 + 2 * j + r) * nsl + sl];
+        const double *sg = t->seat_sg + (j * 2 + r) * 8;
         for (size_t c = 0; c < 4; ++c) {
-          g[c][jh] += seat_sign(c, mx, r, 0) * Fz;
-          g[c][nh + jh] += seat_sign(c, mx, r, 1) * Mb;
+          g[c][jh] += sg[2 * c] * Fz;
+          g[c][nh + jh] += sg[2 * c + 1] * Mb;
         }
       }
     }
     size_t o = t->o_slab + sl * ss;
     for (size_t c = 0; c < 4; ++c) {
       size_t a = t->cls_off[c];
-      class_back(t->cls_off[c + 1] - a, R, t->seat_at + a * R, g[c], f + o + a);
+      class_back(t->cls_off[c + 1] - a, 2 * nh, t->seat_at + a * R, g[c], f + o + a);
     }
   }
 }
