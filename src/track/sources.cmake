@@ -4,6 +4,7 @@ list(APPEND VTG_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/slab.c
   ${CMAKE_CURRENT_LIST_DIR}/slab_coupling.c
   ${CMAKE_CURRENT_LIST_DIR}/track.c
+  ${CMAKE_CURRENT_LIST_DIR}/track_create.c
   ${CMAKE_CURRENT_LIST_DIR}/point_sums.c
   ${CMAKE_CURRENT_LIST_DIR}/window.c
   ${CMAKE_CURRENT_LIST_DIR}/receptance.c
