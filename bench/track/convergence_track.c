@@ -1,10 +1,16 @@
 /* convergence_track: the study behind the defaults of track.rail.cutoff_Hz, track.slab.cutoff_Hz
  * and track.window_slabs (docs/track.md). Vertical and lateral point receptances at a fastener and
  * at mid-span, 50-5000 Hz, of each variant against a reference model with more of everything.
- * Prints the largest and the median relative difference over the band. No assertions. */
+ * Prints the largest and the median relative difference over the band. No assertions.
+ *
+ *   convergence_track            the study of the defaults (docs/track.md, "Convergence study")
+ *   convergence_track reduced    the reduced tracks of the coupled run's default case (shear branches dropped):
+ *                                fewer rail modes against the full modal track of that case and against a
+ *                                converged reference (docs/performance.md, "A cheaper track") */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include "vtgear/vtgear.h"
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -46,11 +52,81 @@ static int cmp(const void *a, const void *b)
   return x < y ? -1 : x > y;
 }
 
-int main(void)
+/* max up to 2.5 kHz, max up to 5 kHz and median of |H - H_ref| / |H_ref| for receptance p */
+static void print_errors(const double *re, const double *im, const double *rre, const double *rim, int p)
+{
+  double e[NF], mx = 0, mx25 = 0;
+  for (int i = 0; i < NF; ++i) {
+    double dr = re[p * NF + i] - rre[p * NF + i], di = im[p * NF + i] - rim[p * NF + i];
+    e[i] = hypot(dr, di) / hypot(rre[p * NF + i], rim[p * NF + i]);
+    mx = e[i] > mx ? e[i] : mx;
+    if (freq[i] <= 2500.0) mx25 = e[i] > mx25 ? e[i] : mx25;
+  }
+  qsort(e, NF, sizeof e[0], cmp);
+  printf(" %7.2f%% %7.2f%% %7.3f%% ", 100 * mx25, 100 * mx, 100 * e[NF / 2]);
+}
+
+/* vertical and head-lateral receptances (the wheel's view) at a fastener and mid-span of the default case's
+ * track (shear branches dropped) with the assignments set[0..nset) */
+static int reduced_receptance(vtg_context *ctx, const char *const *set, int nset, double *re, double *im)
+{
+  vtg_params *p = NULL;
+  vtg_track *t = NULL;
+  int rc = vtg_params_create(ctx, &p);
+  if (!rc) rc = vtg_params_assign(p, "track.rail.shear_branch=dropped");
+  for (int i = 0; !rc && i < nset; ++i) rc = vtg_params_assign(p, set[i]);
+  if (!rc) rc = vtg_track_create(ctx, p, &t);
+  double x[4] = {0.0, 0.325, 0.0, 0.325};
+  int dirs[4] = {VTG_TRACK_VERTICAL, VTG_TRACK_VERTICAL, VTG_TRACK_LATERAL_HEAD, VTG_TRACK_LATERAL_HEAD};
+  if (!rc) rc = vtg_track_receptance(t, 4, x, dirs, NF, freq, re, im);
+  if (rc) fprintf(stderr, "convergence_track: %s\n", vtg_context_last_message(ctx));
+  vtg_track_destroy(t);
+  vtg_params_destroy(p);
+  return rc;
+}
+
+static int reduced_study(vtg_context *ctx)
+{
+  static double fre[4 * NF], fim[4 * NF], cre[4 * NF], cim[4 * NF], re[4 * NF], im[4 * NF];
+  const char *conv[] = {"track.rail.cutoff_Hz=10000", "track.slab.cutoff_Hz=3000"};
+  if (reduced_receptance(ctx, NULL, 0, fre, fim) || reduced_receptance(ctx, conv, 2, cre, cim)) return 1;
+  struct {
+    const char *name, *set[2];
+    int nset;
+  } v[] = {{"full modal track (7.5 kHz)", {NULL, NULL}, 0},
+           {"torsion 1000 modes", {"track.rail.modes_torsion=1000", NULL}, 1},
+           {"torsion 700 modes", {"track.rail.modes_torsion=700", NULL}, 1},
+           {"torsion 400 modes", {"track.rail.modes_torsion=400", NULL}, 1},
+           {"rail cut-off 5 kHz", {"track.rail.cutoff_Hz=5000", NULL}, 1},
+           {"5 kHz, torsion 400", {"track.rail.cutoff_Hz=5000", "track.rail.modes_torsion=400"}, 2}};
+  printf("reduced tracks of the default case (shear branches dropped); %d frequencies 50-5000 Hz\n", NF);
+  printf("|H - H_ref| / |H_ref|: max up to 2.5 kHz, max up to 5 kHz, median; against the full modal track (7.5 kHz), "
+         "then against the converged reference (rail 10 kHz, slab 3 kHz)\n");
+  printf("%-28s | %-26s %-26s %-26s %-26s\n", "variant", "vertical fastener", "vertical mid-span",
+         "head lateral fastener", "head lateral mid-span");
+  for (size_t c = 0; c < sizeof v / sizeof v[0]; ++c) {
+    if (reduced_receptance(ctx, v[c].set, v[c].nset, re, im)) return 1;
+    for (int ref = 0; ref < 2; ++ref) {
+      if (c == 0 && ref == 0) continue;
+      printf("%-28s |", ref == 0 ? v[c].name : "  against the converged ref.");
+      for (int p = 0; p < 4; ++p) print_errors(re, im, ref == 0 ? fre : cre, ref == 0 ? fim : cim, p);
+      printf("\n");
+      fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+int main(int argc, char **argv)
 {
   vtg_context *ctx = NULL;
   vtg_context_create(&ctx);
   for (int i = 0; i < NF; ++i) freq[i] = 50.0 * pow(100.0, i / (NF - 1.0));
+  if (argc > 1 && strcmp(argv[1], "reduced") == 0) {
+    int rc = reduced_study(ctx);
+    vtg_context_destroy(ctx);
+    return rc;
+  }
   static double rre[4 * NF], rim[4 * NF], re[4 * NF], im[4 * NF];
   const int ref_slabs = 12;
   const double ref_rail = 10000.0, ref_slab = 3000.0;
@@ -77,20 +153,7 @@ int main(void)
     int sl = v[c].slabs < 0 ? -v[c].slabs : v[c].slabs;
     if (receptance(ctx, sl, v[c].rail, v[c].slab, re, im)) return 1;
     printf("%6d %8.0f %8.0f |", sl, v[c].rail, v[c].slab);
-    for (int p = 0; p < 4; ++p) {
-      double e[NF];
-      for (int i = 0; i < NF; ++i) {
-        double dr = re[p * NF + i] - rre[p * NF + i], di = im[p * NF + i] - rim[p * NF + i];
-        e[i] = hypot(dr, di) / hypot(rre[p * NF + i], rim[p * NF + i]);
-      }
-      double mx = 0, mx25 = 0;
-      for (int i = 0; i < NF; ++i) {
-        mx = e[i] > mx ? e[i] : mx;
-        if (freq[i] <= 2500.0) mx25 = e[i] > mx25 ? e[i] : mx25;
-      }
-      qsort(e, NF, sizeof e[0], cmp);
-      printf(" %7.2f%% %7.2f%% %7.3f%% ", 100 * mx25, 100 * mx, 100 * e[NF / 2]);
-    }
+    for (int p = 0; p < 4; ++p) print_errors(re, im, rre, rim, p);
     printf("\n");
     fflush(stdout);
   }
