@@ -10,16 +10,6 @@
 #include "track/track_internal.h"
 #include "track/slab.h"
 
-/* Sign of a class-c mode's shape (tr = 0) or of its dw/dy (tr = 1) at the seat (j, r) against the quarter's seat
- * (min(j, nf-1-j), rail 0): x-odd modes change sign across the centre in x, y-odd shapes (and y-even slopes)
- * across the track axis. */
-static double seat_sign(size_t c, int mirror_x, int r, int tr)
-{
-  double s = (mirror_x && (c & 2)) ? -1.0 : 1.0;
-  int y_odd = (int)(c & 1) ^ tr;
-  return (r == 1 && y_odd) ? -s : s;
-}
-
 /* rows per class: W at the quarter's nh seats, then dw/dy, padded with zero rows to whole 4-double vectors */
 static size_t seat_rows(size_t nh) { return (2 * nh + 3) / 4 * 4; }
 
@@ -33,9 +23,8 @@ int vtg__slab_seats_init(vtg_track *t, vtg__slab_result *sr)
   t->seat_t = vtg__calloc(ctx, np * ns, sizeof(double));
   t->seat_a = vtg__calloc(ctx, R * ns, sizeof(double));
   t->seat_at = vtg__calloc(ctx, R * ns, sizeof(double));
-  t->seat_sg = vtg__calloc(ctx, 16 * t->nf, sizeof(double));
   int rc = VTG_OK;
-  if (!perm || !t->slab_w2 || !t->seat_w || !t->seat_t || !t->seat_a || !t->seat_at || !t->seat_sg) {
+  if (!perm || !t->slab_w2 || !t->seat_w || !t->seat_t || !t->seat_a || !t->seat_at) {
     rc = VTG_E_NOMEM;
     goto done;
   }
@@ -48,10 +37,6 @@ int vtg__slab_seats_init(vtg_track *t, vtg__slab_result *sr)
     t->cls_off[c + 1] = k;
   }
   t->ns = ns, t->nh = nh;
-  for (size_t j = 0; j < t->nf; ++j) /* signs against the quarter's seats */
-    for (int r = 0; r < 2; ++r)
-      for (size_t c = 0; c < 4; ++c)
-        for (int tr = 0; tr < 2; ++tr) t->seat_sg[((j * 2 + r) * 4 + c) * 2 + tr] = seat_sign(c, j > t->nf - 1 - j, r, tr);
   for (size_t m = 0; m < ns; ++m) {
     size_t s = perm[m];
     t->slab_w2[m] = sr->w2[s];
@@ -109,29 +94,34 @@ VTG__CLONES static void class_back(size_t nc, size_t R, const double *restrict a
 
 #define VTG__SEAT_ROWS 44 /* seat_rows(ceil(nf/2)) <= 40 (track.slab.fasteners <= 40) */
 
+/* The four seats mirrored about the slab centre from a quarter seat jh, (j, r) = (jh, 0), (jh, 1), (j', 0), (j', 1),
+ * j' = nf - 1 - jh: with the class values y[c] (c = 2 (x odd) + (y odd)) the shapes are a Walsh-Hadamard
+ * butterfly, W = (y0 + y2) +- (y1 + y3) at jh and (y0 - y2) +- (y1 - y3) at j' (y-odd classes change sign on rail
+ * 1, x-odd ones at j'); the slopes dw/dy the same with the y parity swapped. The seat forces go back by the
+ * transposed butterflies. */
 void vtg__slab_seat_motion(vtg_track *t, const double *q, const double *qd)
 {
   size_t nsl = t->nslab, ss = t->slab_size, nf = t->nf, nh = t->nh, R = seat_rows(nh), np2 = 2 * nf;
-  double y[4][VTG__SEAT_ROWS], yd[4][VTG__SEAT_ROWS];
+  double y[2][4][VTG__SEAT_ROWS];
   for (size_t sl = 0; sl < nsl; ++sl) {
     size_t o = t->o_slab + sl * ss;
     for (size_t c = 0; c < 4; ++c) {
       size_t a = t->cls_off[c];
-      class_rows(t->cls_off[c + 1] - a, R, t->seat_a + a * R, q + o + a, qd + o + a, y[c], yd[c]);
+      class_rows(t->cls_off[c + 1] - a, R, t->seat_a + a * R, q + o + a, qd + o + a, y[0][c], y[1][c]);
     }
-    for (size_t j = 0; j < nf; ++j) {
-      int mx = j > nf - 1 - j;
-      size_t jh = mx ? nf - 1 - j : j;
-      for (int r = 0; r < 2; ++r) {
-        double zs = 0, zds = 0, ts = 0, tds = 0;
-        const double *sg = t->seat_sg + (j * 2 + r) * 8;
-        for (size_t c = 0; c < 4; ++c) {
-          double sw = sg[2 * c], st = sg[2 * c + 1];
-          zs += sw * y[c][jh], zds += sw * yd[c][jh];
-          ts += st * y[c][nh + jh], tds += st * yd[c][nh + jh];
+    for (size_t jh = 0; jh < nh; ++jh) {
+      size_t jm = nf - 1 - jh, pw[4] = {2 * jh, 2 * jh + 1, 2 * jm, 2 * jm + 1};
+      for (int v = 0; v < 2; ++v) { /* v = 0: from q, 1: from qd */
+        double *out = v == 0 ? t->slab_y : t->slab_yd;
+        const double *y0 = y[v][0], *y1 = y[v][1], *y2 = y[v][2], *y3 = y[v][3];
+        double a = y0[jh] + y2[jh], b = y1[jh] + y3[jh], c = y0[jh] - y2[jh], d = y1[jh] - y3[jh];
+        size_t k = nh + jh;
+        double ta = y0[k] + y2[k], tb = y1[k] + y3[k], tc = y0[k] - y2[k], td = y1[k] - y3[k];
+        double w[4] = {a + b, a - b, c + d, c - d}, tt[4] = {ta + tb, tb - ta, tc + td, td - tc};
+        for (int i = 0; i < (jm == jh ? 2 : 4); ++i) {
+          out[pw[i] * nsl + sl] = w[i];
+          out[(np2 + pw[i]) * nsl + sl] = tt[i];
         }
-        size_t pz = (2 * j + r) * nsl + sl, pt = (np2 + 2 * j + r) * nsl + sl;
-        t->slab_y[pz] = zs, t->slab_yd[pz] = zds, t->slab_y[pt] = ts, t->slab_yd[pt] = tds;
       }
     }
   }
@@ -142,18 +132,17 @@ void vtg__slab_seat_forces(vtg_track *t, double *f)
   size_t nsl = t->nslab, ss = t->slab_size, nf = t->nf, nh = t->nh, R = seat_rows(nh), np2 = 2 * nf;
   double g[4][VTG__SEAT_ROWS];
   for (size_t sl = 0; sl < nsl; ++sl) {
-    memset(g, 0, sizeof g);
-    for (size_t j = 0; j < nf; ++j) {
-      int mx = j > nf - 1 - j;
-      size_t jh = mx ? nf - 1 - j : j;
-      for (int r = 0; r < 2; ++r) {
-        double Fz = t->slab_F[(2 * j + r) * nsl + sl], Mb = t->slab_F[(np2 + 2 * j + r) * nsl + sl];
-        const double *sg = t->seat_sg + (j * 2 + r) * 8;
-        for (size_t c = 0; c < 4; ++c) {
-          g[c][jh] += sg[2 * c] * Fz;
-          g[c][nh + jh] += sg[2 * c + 1] * Mb;
-        }
+    for (size_t jh = 0; jh < nh; ++jh) {
+      size_t jm = nf - 1 - jh, pw[4] = {2 * jh, 2 * jh + 1, 2 * jm, 2 * jm + 1};
+      double F[4] = {0, 0, 0, 0}, M[4] = {0, 0, 0, 0};
+      for (int i = 0; i < (jm == jh ? 2 : 4); ++i) {
+        F[i] = t->slab_F[pw[i] * nsl + sl];
+        M[i] = t->slab_F[(np2 + pw[i]) * nsl + sl];
       }
+      double p = F[0] + F[1], m = F[0] - F[1], P = F[2] + F[3], Q = F[2] - F[3];
+      g[0][jh] = p + P, g[1][jh] = m + Q, g[2][jh] = p - P, g[3][jh] = m - Q;
+      double tp = M[0] + M[1], tm = M[0] - M[1], TP = M[2] + M[3], TQ = M[2] - M[3];
+      g[0][nh + jh] = tm + TQ, g[1][nh + jh] = tp + TP, g[2][nh + jh] = tm - TQ, g[3][nh + jh] = tp - TP;
     }
     size_t o = t->o_slab + sl * ss;
     for (size_t c = 0; c < 4; ++c) {

@@ -324,7 +324,7 @@ void vtg_track_destroy(vtg_track *t)
   vtg__free(t->sys_f), vtg__free(t->sys_q), vtg__free(t->sys_qd);
   vtg__free(t->fold_s), vtg__free(t->kplus), vtg__free(t->fold_sz), vtg__free(t->fold_sy);
   vtg__free(t->gz), vtg__free(t->gy), vtg__free(t->cache_w);
-  vtg__free(t->seat_a), vtg__free(t->seat_at), vtg__free(t->seat_sg), vtg__free(t->slab_y), vtg__free(t->slab_yd),
+  vtg__free(t->seat_a), vtg__free(t->seat_at), vtg__free(t->slab_y), vtg__free(t->slab_yd),
       vtg__free(t->slab_F);
   vtg__free(t);
 }

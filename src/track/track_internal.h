@@ -98,7 +98,6 @@ struct vtg_track {
                              * cls_off[c] .. cls_off[c+1] (the slab modes are stored class by class) */
   double *seat_a, *seat_at; /* per class [nc][R] and [R][nc]: W and dw/dy at the quarter's seats, R = 2 nh
                              * rounded up to a multiple of 4 (zero rows) */
-  double *seat_sg;          /* [nf][2][4 classes][W, T]: signs against the quarter's seats */
   double *slab_y, *slab_yd, *slab_F; /* [4 nf][nslab] seat motions and seat forces */
   double lat_k, lat_c, yaw_k, yaw_c; /* per unit modal mass */
   size_t n;
