@@ -28,6 +28,48 @@ void vtg__creep(int model, double a, double b, double N, double mu, double G, co
 /* Shen-Hedrick-Elkins factor without checks (beta >= 0). */
 double vtg__she_factor(double beta);
 
+/* The creep law of one contact linearised in its tangential slip velocities, kept by the wheel-rail element for
+ * the linearly-implicit creep update (creep_implicit.c, docs/timestep.md §8). Side frame of the element (the right
+ * side mirrored); s1 = slip velocity along x, s2 along the lateral tangent e2. */
+typedef struct vtg__creep_lin {
+  int active;        /* the contact carries a normal force */
+  double r[3];       /* contact point from the true wheelset centre */
+  double axle[3];    /* axle direction */
+  double cy, cz;     /* contact point from the rail's actual torsion centre */
+  double e2[3];      /* lateral tangent of the contact plane */
+  double D[4];       /* d(F1, F2) / d(s1, s2), N s/m, row-major (F2 = creep force along e2) */
+} vtg__creep_lin;
+
+/* D of l by central differences of vtg__creep in (xi, eta) at the contact's creepages (vref: the speed that
+ * divides the slip velocities); the other arguments as for vtg__creep. */
+void vtg__creep_lin_jacobian(vtg__creep_lin *l, int model, double a, double b, double N, double mu, double G,
+                             const double C[4], double xi, double eta, double phi, int nx, int ny, double vref);
+
+/* Slip velocities (s1, s2) of the contact of l for the velocity slots of ws (VTG_WS_*), rail (VTG_RS_*) and
+ * extra (may be NULL), without the rolling speed's constant parts (a linear map: velocities or accelerations). */
+void vtg__creep_lin_slip(const vtg__creep_lin *l, const double *ws, const double *rs, const double *ex, double s[2]);
+
+/* The linearly-implicit correction of the creep force of one contact (docs/timestep.md §8):
+ *   dF = (I - h D W)^-1 h D a_s,   W = diag(0, g^T R g)
+ * with a_s the slip acceleration (s1, s2 rates), h = the step's weight of the acceleration in the velocity update,
+ * R[3] the rail's diagonal point mobility (Y, Z, roll; 1/kg, 1/(kg m^2)) and g the generalized direction of a unit
+ * force along e2 on the rail. f[3], m[3]: the correction force and moment on the wheel (side frame, about the
+ * wheelset centre); rail[3]: the load (fy, fz, mx) on the rail. */
+/* The wheel-rail element's linearly-implicit creep update (wheel_rail.c): right after vtg_wheel_rail_evaluate, for
+ * the rates (accelerations) ws_rate, rail_rate, extra_rate (may be NULL) of the velocity slots of its inputs, and
+ * R[0..2], R[3..5] the left and right rails' diagonal point mobilities (Y, Z, roll), the correction load on the
+ * wheelset (load[12] as from evaluate) and on the rails (rail_load: fy, fz, mx of the left, then the right rail).
+ * Adds the correction to the contact outputs (VTG_CO_FX, VTG_CO_FY). VTG_E_STATE when contact.creep.implicit is off
+ * or nothing was evaluated (no message: internal). */
+int vtg__wheel_rail_implicit(vtg_wheel_rail *e, double h, const double ws_rate[VTG_WS_N],
+                             const double rail_rate[2 * VTG_RS_N], const double *extra_rate, const double R[6],
+                             double load[12], double rail_load[6]);
+/* 1 when the element was created with contact.creep.implicit = on. */
+int vtg__wheel_rail_implicit_on(const vtg_wheel_rail *e);
+
+void vtg__creep_lin_correct(const vtg__creep_lin *l, double h, const double a_s[2], const double R[3], double f[3],
+                            double m[3], double rail[3]);
+
 /* VTG_PROFILE_WHEEL / VTG_PROFILE_RAIL for the name of a benchmark profile shipped in data/profiles
  * (profile_data.c), -1 for any other name. */
 int vtg__data_profile_kind(const char *name);

@@ -69,6 +69,13 @@ const vtg_param_def vtg__contact_param_table[] = {
           "choice: 20 x 20 gives ~0.5% of Kalker's linear forces (tests/contact/test_creep.c)"),
   VTG_INT("contact.creep.fastsim_ny", 20, 4, 400, "FASTSIM strips across the contact",
           "choice: see contact.creep.fastsim_nx"),
+  VTG_CHOICE("contact.creep.implicit", "off|on", "on",
+             "Zhai's method: on = the creep forces' damping in the slip velocity treated linearly-implicitly at each "
+             "contact (the step is then set by the stiffnesses, not by the creep damping on the rail head's modal "
+             "mass); off = fully explicit creep forces (step limit 2 / ((1 + 2 phi) lambda), measured at run creation)",
+             "numerical method, not physics (docs/timestep.md §8): Rosenbrock / linearly-implicit Euler in the slip "
+             "velocity (Hairer & Wanner 1996, IV.7) with the contact's local mobility; figures within 1 % of small-step "
+             "explicit runs at 100-350 km/h"),
   /* tables and conicity */
   VTG_REAL("contact.table.y_max", "m", 0.02, 0.002, 0.05,
            "half range of the wheel's lateral offset relative to its rail in the contact table",

@@ -26,6 +26,8 @@ struct vtg_wheel_rail {
   double damping, young, poisson, shear, ksum, mu, vmin;
   int evaluated;
   double out[2][2][VTG_CO_N];
+  int implicit;                /* contact.creep.implicit: keep lin for vtg__wheel_rail_implicit */
+  vtg__creep_lin lin[2][2];    /* [side][point] of the last evaluate (creep_implicit.c) */
 };
 
 void vtg_wheel_rail_destroy(vtg_wheel_rail *e)
@@ -69,7 +71,7 @@ int vtg_wheel_rail_create(vtg_context *ctx, const vtg_params *params, const vtg_
     e->rail_tz[k] = geom->rail_tz_s[k];
     e->rail_top_v[k] = geom->rail_top_v_s[k];
   }
-  double ymax, ystep, phimax, nphi, nm, tread, cm, nx, nyf, mincurv;
+  double ymax, ystep, phimax, nphi, nm, tread, cm, nx, nyf, mincurv, impl;
   int rc = vtg__contact_param(ctx, params, "contact.table.y_max", &ymax);
   if (!rc) rc = vtg__contact_param(ctx, params, "contact.table.y_step", &ystep);
   if (!rc) rc = vtg__contact_param(ctx, params, "contact.table.roll_max", &phimax);
@@ -85,6 +87,7 @@ int vtg_wheel_rail_create(vtg_context *ctx, const vtg_params *params, const vtg_
   if (!rc) rc = vtg__contact_param(ctx, params, "contact.creep.min_speed", &e->vmin);
   if (!rc) rc = vtg__contact_param(ctx, params, "contact.creep.fastsim_nx", &nx);
   if (!rc) rc = vtg__contact_param(ctx, params, "contact.creep.fastsim_ny", &nyf);
+  if (!rc) rc = vtg__contact_param(ctx, params, "contact.creep.implicit", &impl);
   if (rc) {
     vtg_wheel_rail_destroy(e);
     return rc;
@@ -99,6 +102,7 @@ int vtg_wheel_rail_create(vtg_context *ctx, const vtg_params *params, const vtg_
   e->zhai_b = tread == 0 ? -0.149 : -0.115;
   /* choice order "she|fastsim|linear" -> model constants */
   e->creep_model = cm == 0 ? VTG_CREEP_SHE : cm == 1 ? VTG_CREEP_FASTSIM : VTG_CREEP_LINEAR;
+  e->implicit = impl == 1.0; /* choice "off|on" */
   e->nx_fs = (int)nx;
   e->ny_fs = (int)nyf;
   e->shear = e->young / (2.0 * (1.0 + e->poisson));
@@ -252,6 +256,7 @@ static int side(vtg_wheel_rail *e, int sd, const double *ws, const double *rs, c
   for (int k = 0; k < 2; ++k) {
     double q[T_N], *o = co[k];
     for (int j = 0; j < VTG_CO_N; ++j) o[j] = 0.0;
+    e->lin[sd][k].active = 0;
     lookup(e, e->tab[sd], Yp, Phi, k, q);
     if (!(q[T_ACTIVE] > 0.0)) continue;
     o[VTG_CO_ACTIVE] = 1.0;
@@ -306,6 +311,11 @@ static int side(vtg_wheel_rail *e, int sd, const double *ws, const double *rs, c
       double C[4];
       vtg__kalker(a / b, e->poisson, C);
       vtg__creep(e->creep_model, a, b, N, e->mu, e->shear, C, xi, eta, spin, e->nx_fs, e->ny_fs, cf3);
+      if (e->implicit) {
+        vtg__creep_lin *l = &e->lin[sd][k];
+        *l = (vtg__creep_lin){1, {rx, ry, rz}, {ax, ay, az}, Py - Cay, Pz - Caz, {e2[0], e2[1], e2[2]}, {0, 0, 0, 0}};
+        vtg__creep_lin_jacobian(l, e->creep_model, a, b, N, e->mu, e->shear, C, xi, eta, spin, e->nx_fs, e->ny_fs, Vref);
+      }
     }
     double f[3] = {cf3[0], cf3[1] * e2[1] + N * n[1], cf3[1] * e2[2] + N * n[2]};
     double m[3] = {ry * f[2] - rz * f[1] + cf3[2] * n[0], rz * f[0] - rx * f[2] + cf3[2] * n[1],
@@ -341,6 +351,41 @@ static int side(vtg_wheel_rail *e, int sd, const double *ws, const double *rs, c
   return VTG_OK;
 }
 
+/* The right side's inputs mirrored into the left-side frame: y -> -y (vectors: y flips; pseudovectors: x and z
+ * flip). extra / exm may be NULL. */
+static void mirror_inputs(const double *ws, const double *rr, const double *extra, double wsm[VTG_WS_N],
+                          double rsm[VTG_RS_N], double exm[3])
+{
+  memcpy(wsm, ws, VTG_WS_N * sizeof *wsm);
+  wsm[VTG_WS_Y] = -ws[VTG_WS_Y];
+  wsm[VTG_WS_ROLL] = -ws[VTG_WS_ROLL];
+  wsm[VTG_WS_YAW] = -ws[VTG_WS_YAW];
+  wsm[VTG_WS_VY] = -ws[VTG_WS_VY];
+  wsm[VTG_WS_ROLL_RATE] = -ws[VTG_WS_ROLL_RATE];
+  wsm[VTG_WS_YAW_RATE] = -ws[VTG_WS_YAW_RATE];
+  memcpy(rsm, rr, VTG_RS_N * sizeof *rsm);
+  rsm[VTG_RS_Y] = -rr[VTG_RS_Y];
+  rsm[VTG_RS_ROLL] = -rr[VTG_RS_ROLL];
+  rsm[VTG_RS_VY] = -rr[VTG_RS_VY];
+  rsm[VTG_RS_ROLL_RATE] = -rr[VTG_RS_ROLL_RATE];
+  if (extra) {
+    exm[0] = extra[3];
+    exm[1] = -extra[4];
+    exm[2] = extra[5];
+  }
+}
+
+/* The right side's load (force Fr, moment Mr in the mirrored frame) into load[0..5] of the true frame. */
+static void unmirror_load(const double Fr[3], const double Mr[3], double load[6])
+{
+  load[0] = Fr[0];
+  load[1] = -Fr[1];
+  load[2] = Fr[2];
+  load[3] = -Mr[0];
+  load[4] = Mr[1];
+  load[5] = -Mr[2];
+}
+
 int vtg_wheel_rail_evaluate(vtg_wheel_rail *e, const double ws[VTG_WS_N], const double rail[2 * VTG_RS_N],
                             const double *extra, double load[12])
 {
@@ -362,35 +407,13 @@ int vtg_wheel_rail_evaluate(vtg_wheel_rail *e, const double ws[VTG_WS_N], const 
     load[j] = F[j];
     load[3 + j] = M[j];
   }
-  /* right side: mirror y -> -y (vectors: y flips; pseudovectors: x and z flip) */
+  /* right side: mirrored */
   double wsm[VTG_WS_N], rsm[VTG_RS_N], exm[3];
-  memcpy(wsm, ws, sizeof wsm);
-  wsm[VTG_WS_Y] = -ws[VTG_WS_Y];
-  wsm[VTG_WS_ROLL] = -ws[VTG_WS_ROLL];
-  wsm[VTG_WS_YAW] = -ws[VTG_WS_YAW];
-  wsm[VTG_WS_VY] = -ws[VTG_WS_VY];
-  wsm[VTG_WS_ROLL_RATE] = -ws[VTG_WS_ROLL_RATE];
-  wsm[VTG_WS_YAW_RATE] = -ws[VTG_WS_YAW_RATE];
-  const double *rr = rail + VTG_RS_N;
-  memcpy(rsm, rr, sizeof rsm);
-  rsm[VTG_RS_Y] = -rr[VTG_RS_Y];
-  rsm[VTG_RS_ROLL] = -rr[VTG_RS_ROLL];
-  rsm[VTG_RS_VY] = -rr[VTG_RS_VY];
-  rsm[VTG_RS_ROLL_RATE] = -rr[VTG_RS_ROLL_RATE];
-  if (extra) {
-    exm[0] = extra[3];
-    exm[1] = -extra[4];
-    exm[2] = extra[5];
-  }
+  mirror_inputs(ws, rail + VTG_RS_N, extra, wsm, rsm, exm);
   double Fr[3] = {0, 0, 0}, Mr[3] = {0, 0, 0};
   rc = side(e, 1, wsm, rsm, extra ? exm : NULL, e->out[1], Fr, Mr);
   if (rc) return rc;
-  load[6] = Fr[0];
-  load[7] = -Fr[1];
-  load[8] = Fr[2];
-  load[9] = -Mr[0];
-  load[10] = Mr[1];
-  load[11] = -Mr[2];
+  unmirror_load(Fr, Mr, load + 6);
   for (int k = 0; k < 2; ++k) {
     double *o = e->out[1][k];
     o[VTG_CO_ETA] = -o[VTG_CO_ETA];
@@ -415,5 +438,48 @@ int vtg_wheel_rail_contact(const vtg_wheel_rail *e, int wheel, int point, double
                      fn, wheel, point);
   if (!e->evaluated) return vtg__fail(e->ctx, VTG_E_STATE, "%s: no successful vtg_wheel_rail_evaluate yet", fn);
   memcpy(out, e->out[wheel][point], VTG_CO_N * sizeof(double));
+  return VTG_OK;
+}
+
+int vtg__wheel_rail_implicit_on(const vtg_wheel_rail *e) { return e && e->implicit; }
+
+int vtg__wheel_rail_implicit(vtg_wheel_rail *e, double h, const double ws_rate[VTG_WS_N],
+                             const double rail_rate[2 * VTG_RS_N], const double *extra_rate, const double R[6],
+                             double load[12], double rail_load[6])
+{
+  for (int k = 0; k < 12; ++k) load[k] = 0.0;
+  for (int k = 0; k < 6; ++k) rail_load[k] = 0.0;
+  if (!e->implicit || !e->evaluated) return VTG_E_STATE;
+  double wsm[VTG_WS_N], rsm[VTG_RS_N], exm[3];
+  mirror_inputs(ws_rate, rail_rate + VTG_RS_N, extra_rate, wsm, rsm, exm);
+  for (int sd = 0; sd < 2; ++sd) {
+    const double *w = sd ? wsm : ws_rate, *r = sd ? rsm : rail_rate, *x = extra_rate ? (sd ? exm : extra_rate) : NULL;
+    double F[3] = {0, 0, 0}, M[3] = {0, 0, 0}, L[3] = {0, 0, 0};
+    for (int k = 0; k < 2; ++k) {
+      const vtg__creep_lin *l = &e->lin[sd][k];
+      if (!l->active) continue;
+      double a_s[2], f[3], m[3], rl[3];
+      vtg__creep_lin_slip(l, w, r, x, a_s);
+      vtg__creep_lin_correct(l, h, a_s, R + 3 * sd, f, m, rl);
+      for (int c = 0; c < 3; ++c) {
+        F[c] += f[c];
+        M[c] += m[c];
+        L[c] += rl[c];
+      }
+      e->out[sd][k][VTG_CO_FX] += f[0];
+      e->out[sd][k][VTG_CO_FY] += (sd ? -1.0 : 1.0) * (f[1] * l->e2[1] + f[2] * l->e2[2]);
+    }
+    if (sd) {
+      unmirror_load(F, M, load + 6);
+      L[0] = -L[0]; /* fy and mx flip back */
+      L[2] = -L[2];
+    } else {
+      for (int c = 0; c < 3; ++c) {
+        load[c] = F[c];
+        load[3 + c] = M[c];
+      }
+    }
+    for (int c = 0; c < 3; ++c) rail_load[3 * sd + c] = L[c];
+  }
   return VTG_OK;
 }

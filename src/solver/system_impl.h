@@ -75,6 +75,9 @@ typedef struct vtg__element {
   const vtg_component_ops *ops;
   void *self;
   double rate_max;
+  /* optional linearly-implicit correction (component.h, vtg__builder_component_implicit) */
+  int (*implicit)(void *self, vtg_context *ctx, const struct vtg_component_eval *ev, const double *inv_mass, double h,
+                  double *qdd);
 } vtg__element;
 
 /* Everything the builder collects; moved into the system at build. */
@@ -195,6 +198,10 @@ int vtg__system_force(vtg_system *sys, double t, const double *q, const double *
                       double *sdot, const char *func);
 /* channel index by name (binary search), VTG__NONE when absent (system.c) */
 size_t vtg__system_find_channel_index(const vtg_system *sys, const char *name);
+/* Zhai's method, right after vtg__system_rhs at (t, q, qd): the components' linearly-implicit corrections added
+ * into qdd (h: the weight of the acceleration in the velocity update; velocity_implicit.c). */
+int vtg__system_implicit(vtg_system *sys, double t, const double *q, const double *qd, double h, double *qdd,
+                         const char *func);
 /* After an accepted step: call the components' commit hooks. */
 int vtg__system_commit(vtg_system *sys, const char *func);
 /* y += alpha * (rank-1 element part of K_ref (which 0) or C_ref (1)) x */

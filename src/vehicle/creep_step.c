@@ -127,7 +127,7 @@ int vtg__vehicle_slab_creep_check(vtg__vehicle_slab_track *st, const vtg__vehicl
 {
   static const char *func = "vtg_vehicle_run_create";
   vtg_context *ctx = sys ? vtg_system_context(sys) : NULL;
-  double integ = 0, check = 0, phi = 0, dt = 0, policy = 0, margin = 0, srate = 0, rate[NPOS];
+  double integ = 0, check = 0, phi = 0, dt = 0, policy = 0, margin = 0, srate = 0, impl = 0, rate[NPOS];
   int rc = vtg__param_get(p, "solver.integrator", &integ);
   if (!rc) rc = vtg__param_get(p, "solver.stability_check", &check);
   if (!rc) rc = vtg__param_get(p, "solver.zhai_phi", &phi);
@@ -135,11 +135,18 @@ int vtg__vehicle_slab_creep_check(vtg__vehicle_slab_track *st, const vtg__vehicl
   if (!rc) rc = vtg__param_get(p, "vehicle.run.dt_policy", &policy);
   if (!rc) rc = vtg__param_get(p, "vehicle.run.dt_margin", &margin);
   if (!rc) rc = vtg__param_get(p, "vehicle.run.sample_rate", &srate);
+  if (!rc) rc = vtg__param_get(p, "contact.creep.implicit", &impl);
   if (rc) return vtg__fail(ctx, rc, "%s: cannot read the solver keys of the creep step check", func);
   if (!dt_use) return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: NULL step output", func);
   *dt_use = dt;
   const int adapt = policy == 1.0; /* choice 1 = creep_limit */
   if (integ != 0.0 || (check == 2.0 && !adapt)) return VTG_OK; /* choice 0 = zhai; stability_check 2 = off */
+  if (impl == 1.0) {
+    /* contact.creep.implicit = on: the creep damping's share of the rate is at most 1 / ((1 + phi) dt) (the
+     * linearly-implicit update's bound, docs/timestep.md §8), so no probe; the step stays solver.dt */
+    vtg__log(ctx, VTG_LOG_INFO, "%s: contact.creep.implicit = on: no creep-damping step limit probe, dt = %.4g s", func, dt);
+    return VTG_OK;
+  }
   if ((rc = vtg__vehicle_slab_creep_rate(st, car, sys, p, rate, NPOS))) return rc;
   double lmin = INFINITY, lmax = 0.0;
   for (int k = 0; k < NPOS; ++k) {

@@ -83,23 +83,9 @@ static int coupling_eval(void *self, vtg_context *ctx, const vtg_component_eval 
     ws[VTG_WS_SPEED] = st->speed + wqd[0] + c * wqd[5];
     ws[VTG_WS_SPIN] = st->speed / st->r0 + wqd[4];
     if ((rc = vtg_wheel_rail_evaluate(st->contact[j], ws, rail, fc ? extra : NULL, load))) return rc;
-    if (fc) {
-      /* the generalized forces overwrite a workspace of the wheelset's size, then go into f */
-      if ((rc = vtg__vehicle_flex_contact_forces(fc, load, st->wf))) return rc;
-      for (size_t k = 0; k < nw; ++k) wf[k] += st->wf[k];
-    } else {
-      double F[3], M[3];
-      for (int k = 0; k < 3; ++k) {
-        F[k] = load[k] + load[6 + k];
-        M[k] = load[3 + k] + load[9 + k];
-      }
-      wf[0] += F[0];
-      wf[1] += F[1];
-      wf[2] += F[2];
-      wf[3] += M[0] - c * F[2];
-      wf[4] += M[1];
-      wf[5] += M[2] + c * F[0];
-    }
+    /* the generalized forces overwrite a workspace of the wheelset's size, then go into f */
+    if ((rc = vtg__vehicle_slab_wheel_forces(st, fc, load))) return rc;
+    for (size_t k = 0; k < nw; ++k) wf[k] += st->wf[k];
     /* the reactions on the rails, at the wheelset's position (both rails in one call) */
     double fy[2] = {0}, fz[2] = {0}, mx[2] = {0};
     for (int s = 0; s < 2; ++s) {
@@ -122,6 +108,25 @@ static int coupling_eval(void *self, vtg_context *ctx, const vtg_component_eval 
   return VTG_OK;
 }
 
+int vtg__vehicle_slab_wheel_forces(vtg__vehicle_slab_track *st, vtg__vehicle_flex_contact *fc, const double load[12])
+{
+  if (fc) return vtg__vehicle_flex_contact_forces(fc, load, st->wf);
+  double F[3], M[3], *wf = st->wf;
+  const double c = st->cgy;
+  for (int k = 0; k < 3; ++k) {
+    F[k] = load[k] + load[6 + k];
+    M[k] = load[3 + k] + load[9 + k];
+  }
+  memset(wf, 0, st->ws_n * sizeof *wf);
+  wf[0] = F[0];
+  wf[1] = F[1];
+  wf[2] = F[2];
+  wf[3] = M[0] - c * F[2];
+  wf[4] = M[1];
+  wf[5] = M[2] + c * F[0];
+  return VTG_OK;
+}
+
 /* st stays the vehicle run's (destroyed after the system): no destroy hook */
 static const vtg_component_ops coupling_ops = {"wheel_rail_slab_track", coupling_eval, NULL, NULL};
 
@@ -135,6 +140,8 @@ void vtg__vehicle_slab_track_destroy(vtg__vehicle_slab_track *st)
   vtg_irregularity_destroy(st->irr);
   vtg__free(st->wf);
   vtg__free(st->names);
+  vtg__free(st->tw);
+  vtg__free(st->wz);
 
   vtg__free(st);
 }
@@ -168,7 +175,10 @@ int vtg__vehicle_add_slab_track(vtg_context *ctx, const vtg_params *p, vtg_syste
       if ((rc = vtg__vehicle_flex_contact_init(ctx, &st->flex[j], car->flex, speed / wheel_radius, cgy))) goto fail;
   for (int j = 0; j < 4; ++j) st->ws_first[j] = car->wheelset[j];
   st->wf = vtg__calloc(ctx, st->ws_n, sizeof *st->wf);
-  if (!st->wf) {
+  st->wz = vtg__calloc(ctx, st->ws_n, sizeof *st->wz);
+  st->tw = vtg__calloc(ctx, st->n_track, sizeof *st->tw);
+  st->rail_unit = -1;
+  if (!st->wf || !st->wz || !st->tw) {
     rc = VTG_E_NOMEM;
     goto fail;
   }
@@ -188,7 +198,9 @@ int vtg__vehicle_add_slab_track(vtg_context *ctx, const vtg_params *p, vtg_syste
         up[i] = "N";
       }
   vtg_component_desc d = {"slab_track", &coupling_ops, st, 0, NULL, 0.0, N_OUT, np, up};
-  if ((rc = vtg__builder_add_component(b, &d, NULL))) goto fail; /* no destroy hook: st is still ours */
+  size_t idx = 0;
+  if ((rc = vtg__builder_add_component(b, &d, &idx))) goto fail; /* no destroy hook: st is still ours */
+  if ((rc = vtg__builder_component_implicit(b, idx, vtg__vehicle_slab_implicit))) goto fail;
   *out = st;
   return VTG_OK;
 fail:

@@ -220,6 +220,11 @@ typedef struct vtg__vehicle_slab_track {
   char *names;                        /* output channel names */
   double z_rail_static;               /* mean static rail deflection under the wheels (m, < 0) */
   double z_contact;                   /* static contact approach of a wheelset (m, < 0) */
+  /* the linearly-implicit creep update (slab_creep_implicit.c): workspaces, the rails' point mobility under each
+   * wheelset (left Y, Z, roll, then right) and where it was taken */
+  double *tw, *wz;                    /* n_track, ws_n (zeros) */
+  double mob[4][6], mob_x[4];
+  int mob_ok[4], rail_unit;           /* rail_unit: 1 / mass = 1 over the track block (-1: not yet known) */
 } vtg__vehicle_slab_track;
 
 /* Add the slab track (track.* keys, irregularity track.irregularity.*) under the car's wheelsets, with the
@@ -247,6 +252,14 @@ int vtg__vehicle_slab_creep_rate(vtg__vehicle_slab_track *st, const vtg__vehicle
 int vtg__vehicle_slab_creep_check(vtg__vehicle_slab_track *st, const vtg__vehicle_car *car,
                                   struct vtg_system *sys, const vtg_params *p, double *dt_use);
 /* Move the track window with the car when needed (state transformed in place; restarts the integrator). */
+/* The generalized forces of wheelset j from a contact load (load[12] of vtg_wheel_rail_evaluate) into st->wf
+ * (overwritten, ws_n values); fc: its flexible wheelset or NULL (slab_track.c). */
+int vtg__vehicle_slab_wheel_forces(vtg__vehicle_slab_track *st, vtg__vehicle_flex_contact *fc, const double load[12]);
+/* The slab coupling's linearly-implicit creep update (component.h, vtg__builder_component_implicit;
+ * slab_creep_implicit.c). */
+struct vtg_component_eval;
+int vtg__vehicle_slab_implicit(void *self, vtg_context *ctx, const struct vtg_component_eval *ev,
+                               const double *inv_mass, double h, double *qdd);
 int vtg__vehicle_slab_track_follow(vtg__vehicle_slab_track *st, struct vtg_system *sys, int *shifted);
 void vtg__vehicle_slab_track_destroy(vtg__vehicle_slab_track *st);
 
