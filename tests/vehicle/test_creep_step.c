@@ -5,7 +5,8 @@
  * 2. The coupled run (300 km/h, rigid wheelsets, smooth slab track) refuses a dt above the limit, naming it,
  *    and the limit is the real one: with the check relaxed to a warning, 1.08 x the limit gives the
  *    step-by-step oscillation of the lateral wheel-rail force, 0.95 x the limit does not. Before the check
- *    existed the run accepted every dt up to the track's stiffness limit (4.2e-5 s). */
+ *    existed the run accepted every dt up to the track's stiffness limit (4.2e-5 s).
+ * Both with the explicit creep forces (contact.creep.implicit = off; the implicit update: test_creep_implicit). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -64,6 +65,7 @@ static double chatter(vtg_context *ctx, double dt)
   vtg_params_create(ctx, &p);
   if (vtg_vehicle_default_case(p)) goto done;
   vtg_params_set_text(p, "wheelset.model", "rigid");
+  vtg_params_set_text(p, "contact.creep.implicit", "off");
   vtg_params_set_text(p, "track.irregularity.spectrum", "none");
   vtg_params_set_text(p, "track.roughness.spectrum", "none");
   vtg_params_set_text(p, "solver.stability_check", "warn");
@@ -112,6 +114,7 @@ int main(void)
   vtg_params_create(ctx, &p);
   vtg_vehicle_default_case(p);
   vtg_params_set_text(p, "wheelset.model", "rigid");
+  vtg_params_set_text(p, "contact.creep.implicit", "off");
   vtg_params_set_text(p, "track.irregularity.spectrum", "none");
   vtg_params_set(p, "solver.dt", 1.5e-5); /* below the track's stiffness limit 4.2e-5 s */
   CHECK_STATUS(vtg_vehicle_run_create(ctx, p, &run), VTG_E_UNSTABLE, ctx, "300 km/h, dt 1.5e-5 s refused");

@@ -1,5 +1,6 @@
 /* vehicle.run.dt_policy (src/vehicle/creep_step.c, run.c, docs/timestep.md): at 100 km/h the creep-damping step
- * limit of the slab track (3.9e-6 s with every torsion mode) is below the default dt of 1e-5 s.
+ * limit of the slab track (3.9e-6 s with every torsion mode) is below the default dt of 1e-5 s. These checks are
+ * of the explicit creep forces (contact.creep.implicit = off; with it on there is no creep limit: test_creep_implicit).
  * 1. fixed: the run is refused (VTG_E_UNSTABLE) and the message names the limit.
  * 2. creep_limit: the same case is accepted; its step (summary dt_s) is at most dt_margin x that limit, a whole
  *    number of steps per sample period, and the recorded rows are 1 / vehicle.run.sample_rate apart.
@@ -18,6 +19,7 @@ static vtg_params *case_100(vtg_context *ctx, const char *policy, double dt)
   vtg_params *p = NULL;
   vtg_params_create(ctx, &p);
   vtg_vehicle_default_case(p);
+  vtg_params_set_text(p, "contact.creep.implicit", "off");
   vtg_params_set(p, "vehicle.run.speed", 100.0 / 3.6);
   vtg_params_set(p, "solver.dt", dt);
   vtg_params_set(p, "vehicle.run.settle", 0.0);
