@@ -50,8 +50,8 @@ void vtg__creep_lin_jacobian(vtg__creep_lin *l, int model, double a, double b, d
 void vtg__creep_lin_slip(const vtg__creep_lin *l, const double *ws, const double *rs, const double *ex, double s[2]);
 
 /* The linearly-implicit correction of the creep force of one contact (docs/timestep.md §8):
- *   dF = (I - h D W)^-1 h D a_s,   W = diag(0, g^T R g)
- * with a_s the slip acceleration (s1, s2 rates), h = the step's weight of the acceleration in the velocity update,
+ *   dF = (I - h D W)^-1 h D a_s,   W = diag(0, g^T R g),   h = max(0, dt / target - 1 / lambda), lambda = -D22 w
+ * with a_s the slip acceleration (s1, s2 rates), dt the step, target the rate x dt left to the explicit update,
  * R[3] the rail's diagonal point mobility (Y, Z, roll; 1/kg, 1/(kg m^2)) and g the generalized direction of a unit
  * force along e2 on the rail. f[3], m[3]: the correction force and moment on the wheel (side frame, about the
  * wheelset centre); rail[3]: the load (fy, fz, mx) on the rail. */
@@ -61,14 +61,14 @@ void vtg__creep_lin_slip(const vtg__creep_lin *l, const double *ws, const double
  * wheelset (load[12] as from evaluate) and on the rails (rail_load: fy, fz, mx of the left, then the right rail).
  * Adds the correction to the contact outputs (VTG_CO_FX, VTG_CO_FY). VTG_E_STATE when contact.creep.implicit is off
  * or nothing was evaluated (no message: internal). */
-int vtg__wheel_rail_implicit(vtg_wheel_rail *e, double h, const double ws_rate[VTG_WS_N],
+int vtg__wheel_rail_implicit(vtg_wheel_rail *e, double dt, const double ws_rate[VTG_WS_N],
                              const double rail_rate[2 * VTG_RS_N], const double *extra_rate, const double R[6],
                              double load[12], double rail_load[6]);
 /* 1 when the element was created with contact.creep.implicit = on. */
 int vtg__wheel_rail_implicit_on(const vtg_wheel_rail *e);
 
-void vtg__creep_lin_correct(const vtg__creep_lin *l, double h, const double a_s[2], const double R[3], double f[3],
-                            double m[3], double rail[3]);
+void vtg__creep_lin_correct(const vtg__creep_lin *l, double dt, double target, const double a_s[2], const double R[3],
+                            double f[3], double m[3], double rail[3]);
 
 /* VTG_PROFILE_WHEEL / VTG_PROFILE_RAIL for the name of a benchmark profile shipped in data/profiles
  * (profile_data.c), -1 for any other name. */

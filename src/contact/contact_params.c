@@ -76,6 +76,11 @@ const vtg_param_def vtg__contact_param_table[] = {
              "numerical method, not physics (docs/timestep.md §8): Rosenbrock / linearly-implicit Euler in the slip "
              "velocity (Hairer & Wanner 1996, IV.7) with the contact's local mobility; figures within 1 % of small-step "
              "explicit runs at 100-350 km/h"),
+  VTG_REAL("contact.creep.implicit_target", "ratio", 0.5, 0.05, 0.9,
+           "contact.creep.implicit = on: the creep damping's rate x dt at a contact after the implicit update; a "
+           "contact whose rate x dt is below it is left explicit",
+           "numerical choice (docs/timestep.md §8): half of Zhai's limit 2 / (1 + 2 phi) = 1 for phi = 0.5, leaving "
+           "room for the fastener pads' damping (0.24 at dt = 1e-5 s); a smaller value adds first-order error"),
   /* tables and conicity */
   VTG_REAL("contact.table.y_max", "m", 0.02, 0.002, 0.05,
            "half range of the wheel's lateral offset relative to its rail in the contact table",

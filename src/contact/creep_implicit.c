@@ -7,10 +7,13 @@
  * Rosenbrock (linearly-implicit Euler) step in the slip velocity with the local effective mobility of the contact,
  *   (M - h B^T D B) A~ = F   ->   A~ = A + M^-1 B^T dF,   dF = (I - h D W)^-1 h D (B A),   W = B M^-1 B^T
  * (Woodbury identity), where B maps the generalized velocities to the contact's slip velocities, D = dF/ds is the
- * creep law's Jacobian, A = M^-1 F the explicit accelerations and h the weight of A in the velocity update
- * ((1 + phi) dt for Zhai's method). The fixed points of the update are those of the explicit one (dF = 0 when the
- * slip acceleration vanishes), so the quasi-static creep forces are unchanged; only the fast relaxation of the slip
- * (time constant 1/lambda, a few microseconds) is slowed to about 1/lambda + h.
+ * creep law's Jacobian and A = M^-1 F the explicit accelerations. On the fast mode v' = -lambda v this turns the
+ * rate into lambda / (1 + lambda h); h is chosen per contact and step so that the rate times dt becomes
+ * contact.creep.implicit_target (0.5, half of Zhai's limit for phi = 0.5, the rest left to the pads' damping),
+ * h = dt / target - 1 / lambda, and no correction where lambda dt is below the target already. The fixed points are
+ * those of the explicit update (dF = 0 when the slip acceleration vanishes), so the quasi-static creep forces are
+ * unchanged; the fast relaxation of the slip (time constant 1/lambda, a few microseconds) is slowed to
+ * 1/lambda + h, which costs a first-order error in dt of the lateral figures (docs/timestep.md §8).
  * W keeps the rail side along the lateral tangent only: the rail has no longitudinal coordinate, and the wheelset's
  * own mobility (1/m ~ 5e-4 1/kg against the rail head's 0.1-0.5 1/kg) changes the rate by < 1 %. */
 #include <math.h>
@@ -45,14 +48,18 @@ void vtg__creep_lin_slip(const vtg__creep_lin *l, const double *ws, const double
   s[1] = (vw[1] - vr1) * l->e2[1] + (vw[2] - vr2) * l->e2[2];
 }
 
-void vtg__creep_lin_correct(const vtg__creep_lin *l, double h, const double a_s[2], const double R[3], double f[3],
-                            double m[3], double rail[3])
+void vtg__creep_lin_correct(const vtg__creep_lin *l, double dt, double target, const double a_s[2], const double R[3],
+                            double f[3], double m[3], double rail[3])
 {
   for (int k = 0; k < 3; ++k) f[k] = m[k] = rail[k] = 0.0;
   if (!l->active) return;
   const double *D = l->D, *e2 = l->e2, *r = l->r;
   const double g[3] = {e2[1], e2[2], l->cy * e2[2] - l->cz * e2[1]};
   const double w = R[0] * g[0] * g[0] + R[1] * g[1] * g[1] + R[2] * g[2] * g[2];
+  /* only as implicit as needed: the contact's rate lambda = -D22 w becomes lambda / (1 + lambda h) <= target / dt */
+  const double lambda = -D[3] * w;
+  if (!(lambda * dt > target)) return;
+  const double h = dt / target - 1.0 / lambda;
   /* (I - h D W) x = h D a_s with W = diag(0, w): upper triangular */
   const double b0 = h * (D[0] * a_s[0] + D[1] * a_s[1]), b1 = h * (D[2] * a_s[0] + D[3] * a_s[1]);
   const double x1 = b1 / (1.0 - h * D[3] * w), x0 = b0 + h * D[1] * w * x1;

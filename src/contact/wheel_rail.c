@@ -27,6 +27,7 @@ struct vtg_wheel_rail {
   int evaluated;
   double out[2][2][VTG_CO_N];
   int implicit;                /* contact.creep.implicit: keep lin for vtg__wheel_rail_implicit */
+  double implicit_target;      /* contact.creep.implicit_target */
   vtg__creep_lin lin[2][2];    /* [side][point] of the last evaluate (creep_implicit.c) */
 };
 
@@ -88,6 +89,7 @@ int vtg_wheel_rail_create(vtg_context *ctx, const vtg_params *params, const vtg_
   if (!rc) rc = vtg__contact_param(ctx, params, "contact.creep.fastsim_nx", &nx);
   if (!rc) rc = vtg__contact_param(ctx, params, "contact.creep.fastsim_ny", &nyf);
   if (!rc) rc = vtg__contact_param(ctx, params, "contact.creep.implicit", &impl);
+  if (!rc) rc = vtg__contact_param(ctx, params, "contact.creep.implicit_target", &e->implicit_target);
   if (rc) {
     vtg_wheel_rail_destroy(e);
     return rc;
@@ -443,7 +445,7 @@ int vtg_wheel_rail_contact(const vtg_wheel_rail *e, int wheel, int point, double
 
 int vtg__wheel_rail_implicit_on(const vtg_wheel_rail *e) { return e && e->implicit; }
 
-int vtg__wheel_rail_implicit(vtg_wheel_rail *e, double h, const double ws_rate[VTG_WS_N],
+int vtg__wheel_rail_implicit(vtg_wheel_rail *e, double dt, const double ws_rate[VTG_WS_N],
                              const double rail_rate[2 * VTG_RS_N], const double *extra_rate, const double R[6],
                              double load[12], double rail_load[6])
 {
@@ -460,7 +462,7 @@ int vtg__wheel_rail_implicit(vtg_wheel_rail *e, double h, const double ws_rate[V
       if (!l->active) continue;
       double a_s[2], f[3], m[3], rl[3];
       vtg__creep_lin_slip(l, w, r, x, a_s);
-      vtg__creep_lin_correct(l, h, a_s, R + 3 * sd, f, m, rl);
+      vtg__creep_lin_correct(l, dt, e->implicit_target, a_s, R + 3 * sd, f, m, rl);
       for (int c = 0; c < 3; ++c) {
         F[c] += f[c];
         M[c] += m[c];

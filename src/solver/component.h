@@ -89,11 +89,11 @@ int vtg__builder_add_component(vtg_system_builder *b, const vtg_component_desc *
 /* Optional for a component: a linearly-implicit correction of the accelerations for stiff damping inside it (e.g.
  * the wheel-rail creep forces on the rail head's modal mass, docs/timestep.md §8). Zhai's method calls fn right
  * after every evaluation at the same (t, q, qd): ev->f, ev->sdot are NULL, ev->out is the component's output
- * slice (fn may correct it). fn ADDS M^-1 B^T dF into qdd (inv_mass: 1 / the diagonal mass of every DOF); h is the
- * weight of the acceleration in the step's velocity update ((1 + phi) dt). index: from vtg__builder_add_component.
+ * slice (fn may correct it). fn ADDS M^-1 B^T dF into qdd (inv_mass: 1 / the diagonal mass of every DOF); dt is the
+ * step. index: from vtg__builder_add_component.
  * Returns VTG_OK, VTG_E_INVALID_ARG (NULL builder, fn or not a component), VTG_E_STATE (already built). */
 typedef int (*vtg_component_implicit_fn)(void *self, vtg_context *ctx, const vtg_component_eval *ev,
-                                         const double *inv_mass, double h, double *qdd);
+                                         const double *inv_mass, double dt, double *qdd);
 int vtg__builder_component_implicit(vtg_system_builder *b, size_t index, vtg_component_implicit_fn fn);
 
 /* The builder's context and parameter set (for adapters that read their own keys). */

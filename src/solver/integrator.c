@@ -245,7 +245,7 @@ static int ensure_ready(vtg_integrator *it, const char *fn)
   if (it->ready && it->version == sys->state_version) return VTG_OK;
   int rc = vtg__system_rhs(sys, sys->t, sys->q, sys->qd, sys->s, sys->qdd, sys->sdot, fn);
   if (!rc && it->kind == VTG_INTEGRATOR_ZHAI)
-    rc = vtg__system_implicit(sys, sys->t, sys->q, sys->qd, (1.0 + it->phi) * it->dt, sys->qdd, fn);
+    rc = vtg__system_implicit(sys, sys->t, sys->q, sys->qd, it->dt, sys->qdd, fn);
   if (rc) return rc;
   sys->evaluated = 1;
   it->ready = 1;
@@ -315,7 +315,7 @@ static int zhai_step(vtg_integrator *it, const char *fn)
   double t1 = it->t0 + (double)(it->k + 1) * dt;
   int rc = vtg__system_rhs(sys, t1, it->qn, it->vn, it->sn, it->an, it->sdn, fn);
   /* stiff damping inside components treated linearly-implicitly (docs/timestep.md §8) */
-  if (!rc) rc = vtg__system_implicit(sys, t1, it->qn, it->vn, (1.0 + it->phi) * dt, it->an, fn);
+  if (!rc) rc = vtg__system_implicit(sys, t1, it->qn, it->vn, dt, it->an, fn);
   if (rc) return rc;
   if (ns) memcpy(it->sd_prev, sys->sdot, ns * sizeof(double));
   it->have_hist = 1;

@@ -76,7 +76,7 @@ typedef struct vtg__element {
   void *self;
   double rate_max;
   /* optional linearly-implicit correction (component.h, vtg__builder_component_implicit) */
-  int (*implicit)(void *self, vtg_context *ctx, const struct vtg_component_eval *ev, const double *inv_mass, double h,
+  int (*implicit)(void *self, vtg_context *ctx, const struct vtg_component_eval *ev, const double *inv_mass, double dt,
                   double *qdd);
 } vtg__element;
 
@@ -199,8 +199,8 @@ int vtg__system_force(vtg_system *sys, double t, const double *q, const double *
 /* channel index by name (binary search), VTG__NONE when absent (system.c) */
 size_t vtg__system_find_channel_index(const vtg_system *sys, const char *name);
 /* Zhai's method, right after vtg__system_rhs at (t, q, qd): the components' linearly-implicit corrections added
- * into qdd (h: the weight of the acceleration in the velocity update; velocity_implicit.c). */
-int vtg__system_implicit(vtg_system *sys, double t, const double *q, const double *qd, double h, double *qdd,
+ * into qdd (dt: the step; velocity_implicit.c). */
+int vtg__system_implicit(vtg_system *sys, double t, const double *q, const double *qd, double dt, double *qdd,
                          const char *func);
 /* After an accepted step: call the components' commit hooks. */
 int vtg__system_commit(vtg_system *sys, const char *func);

@@ -19,7 +19,7 @@ int vtg__builder_component_implicit(vtg_system_builder *b, size_t index, vtg_com
   return VTG_OK;
 }
 
-int vtg__system_implicit(vtg_system *sys, double t, const double *q, const double *qd, double h, double *qdd,
+int vtg__system_implicit(vtg_system *sys, double t, const double *q, const double *qd, double dt, double *qdd,
                          const char *func)
 {
   const vtg__model *m = &sys->m;
@@ -35,7 +35,7 @@ int vtg__system_implicit(vtg_system *sys, double t, const double *q, const doubl
     ev.out = e->n_out ? sys->out + e->out0 : NULL;
     int before = m->ctx->last_error;
     m->ctx->last_error = VTG_OK;
-    int rc = e->implicit(e->self, m->ctx, &ev, sys->inv_mass, h, qdd);
+    int rc = e->implicit(e->self, m->ctx, &ev, sys->inv_mass, dt, qdd);
     if (rc != VTG_OK) {
       if (m->ctx->last_error == VTG_OK)
         vtg__fail(m->ctx, rc, "%s: component '%s' implicit update failed (status %d) at t = %.9g s", func, e->name, rc, t);

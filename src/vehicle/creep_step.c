@@ -142,8 +142,8 @@ int vtg__vehicle_slab_creep_check(vtg__vehicle_slab_track *st, const vtg__vehicl
   const int adapt = policy == 1.0; /* choice 1 = creep_limit */
   if (integ != 0.0 || (check == 2.0 && !adapt)) return VTG_OK; /* choice 0 = zhai; stability_check 2 = off */
   if (impl == 1.0) {
-    /* contact.creep.implicit = on: the creep damping's share of the rate is at most 1 / ((1 + phi) dt) (the
-     * linearly-implicit update's bound, docs/timestep.md §8), so no probe; the step stays solver.dt */
+    /* contact.creep.implicit = on: the implicit update bounds the creep damping's share of the rate by
+     * contact.creep.implicit_target / dt (docs/timestep.md §8), so no probe; the step stays solver.dt */
     vtg__log(ctx, VTG_LOG_INFO, "%s: contact.creep.implicit = on: no creep-damping step limit probe, dt = %.4g s", func, dt);
     return VTG_OK;
   }

@@ -75,7 +75,7 @@ static int rates(vtg__vehicle_slab_track *st, int j, const double *q, const doub
 }
 
 int vtg__vehicle_slab_implicit(void *self, vtg_context *ctx, const vtg_component_eval *ev, const double *inv_mass,
-                               double h, double *qdd)
+                               double dt, double *qdd)
 {
   vtg__vehicle_slab_track *st = self;
   const size_t nt = st->n_track, nw = st->ws_n;
@@ -102,7 +102,7 @@ int vtg__vehicle_slab_implicit(void *self, vtg_context *ctx, const vtg_component
     double ws[VTG_WS_N], rail[2 * VTG_RS_N], extra[6], load[12], rl[6];
     int flex;
     if ((rc = rates(st, j, ev->q, qdd, x, ws, rail, extra, &flex))) return rc;
-    if ((rc = vtg__wheel_rail_implicit(st->contact[j], h, ws, rail, flex ? extra : NULL, st->mob[j], load, rl)))
+    if ((rc = vtg__wheel_rail_implicit(st->contact[j], dt, ws, rail, flex ? extra : NULL, st->mob[j], load, rl)))
       return vtg__fail(ctx, rc, "slab_track: implicit creep update of wheelset %d without its evaluation (t = %.9g s)",
                        j + 1, ev->t);
     if ((rc = vtg__vehicle_slab_wheel_forces(st, flex ? &st->flex[j] : NULL, load))) return rc;

@@ -259,7 +259,7 @@ int vtg__vehicle_slab_wheel_forces(vtg__vehicle_slab_track *st, vtg__vehicle_fle
  * slab_creep_implicit.c). */
 struct vtg_component_eval;
 int vtg__vehicle_slab_implicit(void *self, vtg_context *ctx, const struct vtg_component_eval *ev,
-                               const double *inv_mass, double h, double *qdd);
+                               const double *inv_mass, double dt, double *qdd);
 int vtg__vehicle_slab_track_follow(vtg__vehicle_slab_track *st, struct vtg_system *sys, int *shifted);
 void vtg__vehicle_slab_track_destroy(vtg__vehicle_slab_track *st);
 
