@@ -74,8 +74,8 @@ const vtg_param_def vtg__contact_param_table[] = {
              "contact (the step is then set by the stiffnesses, not by the creep damping on the rail head's modal "
              "mass); off = fully explicit creep forces (step limit 2 / ((1 + 2 phi) lambda), measured at run creation)",
              "numerical method, not physics (docs/timestep.md §8): Rosenbrock / linearly-implicit Euler in the slip "
-             "velocity (Hairer & Wanner 1996, IV.7) with the contact's local mobility; figures within 1 % of small-step "
-             "explicit runs at 100-350 km/h"),
+             "velocity (Hairer & Wanner 1996, IV.7; docs/references.md) with the contact's local mobility; at dt = 1e-5 s "
+             "every summary figure within 0.33 % of explicit runs at dt <= 0.5 x the creep limit, 100-350 km/h"),
   VTG_REAL("contact.creep.implicit_target", "ratio", 0.5, 0.05, 0.9,
            "contact.creep.implicit = on: the creep damping's rate x dt at a contact after the implicit update; a "
            "contact whose rate x dt is below it is left explicit",
