@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "creep_chatter.h"
 #include "harness.h"
 #include "vtgear/vtgear.h"
 
@@ -61,7 +62,7 @@ static double chatter(vtg_context *ctx, double dt)
 {
   vtg_params *p = NULL;
   vtg_vehicle_run *run = NULL;
-  double out = NAN, *d = NULL;
+  double out = NAN;
   vtg_params_create(ctx, &p);
   if (vtg_vehicle_default_case(p)) goto done;
   vtg_params_set_text(p, "wheelset.model", "rigid");
@@ -74,19 +75,8 @@ static double chatter(vtg_context *ctx, double dt)
   vtg_params_set(p, "vehicle.run.duration", 0.04);
   vtg_params_set(p, "vehicle.run.sample_rate", 1.0 / dt);
   if (vtg_vehicle_run_create(ctx, p, &run) || vtg_vehicle_run_execute(run, NULL, NULL)) goto done;
-  size_t nc = vtg_vehicle_run_channel_count(run), rows = vtg_vehicle_run_rows(run), col = nc;
-  for (size_t c = 0; c < nc; ++c)
-    if (strcmp(vtg_vehicle_run_channel_name(run, c), "wheel_left_lat_force_N") == 0) col = c;
-  d = malloc(rows * nc * sizeof *d);
-  if (col == nc || rows < 10 || !d || vtg_vehicle_run_channels(run, d, rows * nc)) goto done;
-  double s = 0.0;
-  for (size_t i = 2; i < rows; ++i) {
-    double e = 0.25 * (d[i * nc + col] - 2.0 * d[(i - 1) * nc + col] + d[(i - 2) * nc + col]);
-    s += e * e;
-  }
-  out = sqrt(s / (double)(rows - 2));
+  out = vtg_test_creep_chatter(run);
 done:
-  free(d);
   vtg_vehicle_run_destroy(run);
   vtg_params_destroy(p);
   return out;
