@@ -1,5 +1,6 @@
 vtg_add_test(test_hertz test_hertz.c)
 vtg_add_test(test_creep test_creep.c)
+vtg_add_test(test_creep_lin test_creep_lin.c INTERNAL)
 vtg_add_test(test_profile test_profile.c)
 vtg_add_test(test_contact_geometry test_contact_geometry.c)
 vtg_add_test(test_wheel_rail test_wheel_rail.c)
