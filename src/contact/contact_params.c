@@ -69,6 +69,18 @@ const vtg_param_def vtg__contact_param_table[] = {
           "choice: 20 x 20 gives ~0.5% of Kalker's linear forces (tests/contact/test_creep.c)"),
   VTG_INT("contact.creep.fastsim_ny", 20, 4, 400, "FASTSIM strips across the contact",
           "choice: see contact.creep.fastsim_nx"),
+  VTG_CHOICE("contact.creep.implicit", "off|on", "on",
+             "Zhai's method: on = the creep forces' damping in the slip velocity treated linearly-implicitly at each "
+             "contact (the step is then set by the stiffnesses, not by the creep damping on the rail head's modal "
+             "mass); off = fully explicit creep forces (step limit 2 / ((1 + 2 phi) lambda), measured at run creation)",
+             "numerical method, not physics (docs/timestep.md §8): Rosenbrock / linearly-implicit Euler in the slip "
+             "velocity (Hairer & Wanner 1996, IV.7; docs/references.md) with the contact's local mobility; at dt = 1e-5 s "
+             "every summary figure within 0.33 % of explicit runs at dt <= 0.5 x the creep limit, 100-350 km/h"),
+  VTG_REAL("contact.creep.implicit_target", "ratio", 0.5, 0.05, 0.9,
+           "contact.creep.implicit = on: the creep damping's rate x dt at a contact after the implicit update; a "
+           "contact whose rate x dt is below it is left explicit",
+           "numerical choice (docs/timestep.md §8): half of Zhai's limit 2 / (1 + 2 phi) = 1 for phi = 0.5, leaving "
+           "room for the fastener pads' damping (0.24 at dt = 1e-5 s); a smaller value adds first-order error"),
   /* tables and conicity */
   VTG_REAL("contact.table.y_max", "m", 0.02, 0.002, 0.05,
            "half range of the wheel's lateral offset relative to its rail in the contact table",

@@ -5,12 +5,14 @@
  * 2. The coupled run (300 km/h, rigid wheelsets, smooth slab track) refuses a dt above the limit, naming it,
  *    and the limit is the real one: with the check relaxed to a warning, 1.08 x the limit gives the
  *    step-by-step oscillation of the lateral wheel-rail force, 0.95 x the limit does not. Before the check
- *    existed the run accepted every dt up to the track's stiffness limit (4.2e-5 s). */
+ *    existed the run accepted every dt up to the track's stiffness limit (4.2e-5 s).
+ * Both with the explicit creep forces (contact.creep.implicit = off; the implicit update: test_creep_implicit). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "creep_chatter.h"
 #include "harness.h"
 #include "vtgear/vtgear.h"
 
@@ -60,10 +62,11 @@ static double chatter(vtg_context *ctx, double dt)
 {
   vtg_params *p = NULL;
   vtg_vehicle_run *run = NULL;
-  double out = NAN, *d = NULL;
+  double out = NAN;
   vtg_params_create(ctx, &p);
   if (vtg_vehicle_default_case(p)) goto done;
   vtg_params_set_text(p, "wheelset.model", "rigid");
+  vtg_params_set_text(p, "contact.creep.implicit", "off");
   vtg_params_set_text(p, "track.irregularity.spectrum", "none");
   vtg_params_set_text(p, "track.roughness.spectrum", "none");
   vtg_params_set_text(p, "solver.stability_check", "warn");
@@ -72,19 +75,8 @@ static double chatter(vtg_context *ctx, double dt)
   vtg_params_set(p, "vehicle.run.duration", 0.04);
   vtg_params_set(p, "vehicle.run.sample_rate", 1.0 / dt);
   if (vtg_vehicle_run_create(ctx, p, &run) || vtg_vehicle_run_execute(run, NULL, NULL)) goto done;
-  size_t nc = vtg_vehicle_run_channel_count(run), rows = vtg_vehicle_run_rows(run), col = nc;
-  for (size_t c = 0; c < nc; ++c)
-    if (strcmp(vtg_vehicle_run_channel_name(run, c), "wheel_left_lat_force_N") == 0) col = c;
-  d = malloc(rows * nc * sizeof *d);
-  if (col == nc || rows < 10 || !d || vtg_vehicle_run_channels(run, d, rows * nc)) goto done;
-  double s = 0.0;
-  for (size_t i = 2; i < rows; ++i) {
-    double e = 0.25 * (d[i * nc + col] - 2.0 * d[(i - 1) * nc + col] + d[(i - 2) * nc + col]);
-    s += e * e;
-  }
-  out = sqrt(s / (double)(rows - 2));
+  out = vtg_test_creep_chatter(run);
 done:
-  free(d);
   vtg_vehicle_run_destroy(run);
   vtg_params_destroy(p);
   return out;
@@ -112,6 +104,7 @@ int main(void)
   vtg_params_create(ctx, &p);
   vtg_vehicle_default_case(p);
   vtg_params_set_text(p, "wheelset.model", "rigid");
+  vtg_params_set_text(p, "contact.creep.implicit", "off");
   vtg_params_set_text(p, "track.irregularity.spectrum", "none");
   vtg_params_set(p, "solver.dt", 1.5e-5); /* below the track's stiffness limit 4.2e-5 s */
   CHECK_STATUS(vtg_vehicle_run_create(ctx, p, &run), VTG_E_UNSTABLE, ctx, "300 km/h, dt 1.5e-5 s refused");
