@@ -3,7 +3,7 @@
 #
 # Each subsystem folder lists its own sources in sources.cmake (list(APPEND VTG_SOURCES ...)).
 set(VTG_SOURCES "")
-set(VTG_SUBSYSTEMS core params solver signal gear contact track wheelset vehicle)
+set(VTG_SUBSYSTEMS core params solver signal traction gear contact track wheelset vehicle)
 foreach(sub IN LISTS VTG_SUBSYSTEMS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/sources.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${sub}/sources.cmake)

@@ -337,30 +337,37 @@ VTG_API const vtg_gear_mesh *vtg_gear_rig_mesh(const vtg_gear_rig *rig);
 /* ------------------------------------------------------------------------------------------ */
 /** @name Transmission chain as components of a coupled system (include/vtgear/system.h)
  *
- * vtg_gear_transmission_add() registers, under a name prefix `P`:
+ * vtg_gear_transmission_add_drive() (and its two short forms vtg_gear_transmission_add() and
+ * vtg_gear_transmission_add_mapped()) registers, under a name prefix `P`, in this order:
  * - DOF `P.rotor.rot`: motor rotor spin, rad, positive about -y like the pinion (inertia
  *   `gear.motor.rotor_inertia`);
- * - body `P.pinion` with the coordinates Y, Z and roll of the paper's Table 2 (`P.pinion.y`,
- *   `P.pinion.z`, `P.pinion.phi`) and DOF `P.pinion.rot` (its rotation, about -y), mass and inertia
- *   from `gear.pinion.*`; marker `P.pinion.centre`;
- * - torsion element `P.coupling` between rotor and pinion (`gear.coupling.torsional_*`) and a
- *   spring `P.coupling.misalignment` between the pinion centre and the caller's motor shaft-end
- *   marker (`gear.coupling.misalignment_stiffness`, lateral and vertical);
+ * - the pinion's coordinates of the paper's Table 2: DOFs `P.pinion.y`, `P.pinion.z` (m, mass of
+ *   `gear.pinion.*`), `P.pinion.rot` (rotation about -y) and `P.pinion.phi` (roll, the pinion as a disc
+ *   of its reference radius and the face width about a diameter); marker `P.pinion.centre`; with
+ *   vtg_gear_drive_spec::gravity the pinion's weight as a load on `P.pinion.z`;
+ * - torsion `P.pinion.roll_bearings` on the pinion roll (bearing pair `gear.pinion.bearing_span`
+ *   apart, k_b s^2/4; the housing has no roll DOF, so the roll is held against the ground);
  * - spring-damper `P.pinion.bearings` between the pinion centre and the caller's pinion-seat marker
- *   on the gearbox housing (`gear.pinion.bearing_*`, lateral and vertical; the pinion has no X DOF)
- *   and torsion `P.pinion.roll_bearings` on the pinion roll (bearing pair `gear.pinion.bearing_span`
- *   apart; the housing has no roll DOF, so the roll is held against the ground);
- * - component `P.mesh` (kind "gear_mesh"): the mesh force of vtg_gear_mesh_evaluate() between the
- *   pinion and the gear wheel carried by the axle (the caller's wheel rotation and gear-seat DOFs),
- *   plus the centripetal part of the eccentric inertia forces of eq. 3 on the pinion and wheel z;
+ *   on the gearbox housing (`gear.pinion.bearing_*`, lateral and vertical; the pinion has no X DOF),
+ *   preloaded with the pinion's weight when gravity is given;
+ * - spring `P.coupling.misalignment` between the pinion centre and the caller's motor shaft-end
+ *   marker (`gear.coupling.misalignment_stiffness`, lateral and vertical) and torsion `P.coupling`
+ *   between rotor and pinion (`gear.coupling.torsional_*`, preload vtg_gear_drive_spec::coupling_preload);
+ * - component `P.mesh` (kind "gear_mesh", the one mesh component of the library): the mesh force of
+ *   vtg_gear_mesh_evaluate() between the pinion and the gear wheel carried by the axle (the caller's
+ *   gear-seat rows over wheelset DOFs), the centripetal part of the eccentric inertia forces of eq. 3
+ *   on the pinion and wheel z, and the roll moment of the load distribution across the face width;
  *   channels `P.mesh.dmf_N`, `P.mesh.dte_m`, `P.mesh.stiffness_N_per_m`, `P.mesh.contact`,
- *   `P.mesh.axial_force_N`;
- * - component `P.motor` (kind "motor_torque"): the motor torque on the rotor and its reaction on the
- *   motor body pitch (caller's DOF, optional); channel `P.motor.torque_N_m`.
+ *   `P.mesh.axial_force_N`, `P.mesh.roll_moment_N_m`;
+ * - optionally component `P.motor` (kind "motor_torque"): the motor torque on the rotor and its
+ *   reaction on the motor body pitch (caller's DOF, optional); channel `P.motor.torque_N_m`.
  *
- * The pinion coordinates are absolute (track frame), so the housing motion reaches the mesh through
- * the pinion bearings. The gear wheel's mass and inertia (`vtg_gear_pair_get`: mass_wheel,
- * inertia_wheel) belong to the wheelset and must be included in it by the caller.
+ * The pinion coordinates are absolute (track frame) for a fixed housing; with housing DOFs
+ * (vtg_gear_drive_spec::housing_dofs) they are relative to the housing, and the mesh sees the housing
+ * motion (eq. 2: Z_p + Z_gh, the pitch through the pinion offset). The gear wheel's mass and inertia
+ * (`vtg_gear_pair_get`: mass_wheel, inertia_wheel) belong to the wheelset and must be included in it by
+ * the caller. The mesh counts its losses of contact once per accepted step (vtg_gear_transmission_counters);
+ * it evaluates the mesh once per step (the commit reuses the evaluation at the accepted state).
  */
 /** @{ */
 
@@ -385,8 +392,8 @@ VTG_API int vtg_gear_transmission_add(vtg_system_builder *b, const vtg_params *p
                                       const char *wheel_y_dof, const char *wheel_z_dof, double motor_torque);
 
 /**
- * As vtg_gear_transmission_add(), with the gear-wheel side of the mesh given as linear maps of
- * system DOFs, for a flexible wheelset (rows from vtg_wheelset_point_row() at VTG_WHEELSET_GEAR:
+ * As vtg_gear_transmission_add() (a fixed housing, absolute angles, the P.motor component), with the
+ * gear-wheel side of the mesh given as linear maps of system DOFs, for a flexible wheelset (rows from vtg_wheelset_point_row() at VTG_WHEELSET_GEAR:
  * component 1 (y), 2 (z) and 4 (rotation about y) over the wheelset's rigid and modal coordinates):
  * wheel_y = sum_j wheel_map[0 n + j] q[wheel_dofs[j]], wheel_z = row 1, wheel rotation = row 2. The
  * mesh forces reach the DOFs by virtual work (the transposed map).
@@ -400,6 +407,51 @@ VTG_API int vtg_gear_transmission_add_mapped(vtg_system_builder *b, const vtg_pa
                                              const char *motor_shaft_marker, const char *motor_pitch_dof,
                                              const char *pinion_seat_marker, size_t n_wheel_dofs,
                                              const size_t wheel_dofs[], const double wheel_map[], double motor_torque);
+
+/** "No DOF" in vtg_gear_drive_spec. @since 0.1 */
+#define VTG_GEAR_NO_DOF ((size_t)-1)
+
+/**
+ * One drive for vtg_gear_transmission_add_drive(): which DOFs and markers of the caller's system the
+ * transmission couples, and how it starts. Zero-initialise, then set what applies (index fields that do
+ * not apply must be VTG_GEAR_NO_DOF). @since 0.1
+ */
+typedef struct vtg_gear_drive_spec {
+  const char *prefix;             /**< name prefix `P` of everything registered (required, 1..200 characters) */
+  const char *motor_shaft_marker; /**< marker at the coupling's motor end (NULL: ground) */
+  const char *pinion_seat_marker; /**< marker on the gearbox housing at the pinion centre (NULL: ground) */
+  size_t motor_pitch_dof;         /**< motor body pitch: reaction of the `P.motor` torque, or VTG_GEAR_NO_DOF */
+  size_t housing_dofs[3];         /**< housing y, z, pitch (rad) DOFs, or all VTG_GEAR_NO_DOF for a fixed housing */
+  double pinion_offset;           /**< signed x of the pinion centre from the housing CG (m): pitch lever s l_p */
+  size_t n_wheel_dofs;            /**< wheelset DOFs the gear seat follows (>= 1) */
+  const size_t *wheel_dofs;       /**< their indices (copied) */
+  const double *wheel_map;        /**< 4 x n_wheel_dofs row-major (copied): gear-seat y, z, rotation about +y
+                                       and roll about +x as linear maps of those DOFs (vtg_wheelset_point_row
+                                       components 1, 2, 4, 3 for a flexible wheelset) */
+  double pinion_speed;            /**< nominal pinion speed (rad/s): rotations are perturbations of the spin
+                                       pinion_speed t (0: absolute angles) */
+  double wheel_speed;             /**< nominal gear speed (rad/s), likewise for the gear seat rotation */
+  double gravity;                 /**< m/s^2: the pinion's weight as a load carried by preloaded bearings (0: none) */
+  double coupling_preload;        /**< preload moment of `P.coupling` on the rotor (N m; -T for a start untwisted
+                                       at motor torque T) */
+  int motor;                      /**< 1: add the `P.motor` component with motor_torque; 0: the caller applies it */
+  double motor_torque;            /**< N m, drive positive (used when motor = 1) */
+  int caller_hints;               /**< 1: the caller declares the mesh's stiffness hints; 0: k_max h h^T along the
+                                       DTE gradient h (and the roll's k_max b^2/12) are added */
+  vtg_gear_mesh **mesh;           /**< out (may be NULL): the mesh element, owned by the component (valid while
+                                       the builder or the system built from it lives) */
+} vtg_gear_drive_spec;
+
+/**
+ * Add one transmission chain described by @p spec (see the group description for what is registered).
+ * @param params parameter set of the mesh and chain (gear.* keys; read, not kept)
+ * @return VTG_OK, VTG_E_INVALID_ARG (NULL b, params, spec, prefix, wheel_dofs or wheel_map), VTG_E_DIM
+ *         (n_wheel_dofs 0, unregistered DOF index), VTG_E_NONFINITE (map entry, speeds, torque, offset),
+ *         VTG_E_UNKNOWN_KEY (marker not registered), the codes of vtg_gear_mesh_create and of the builder.
+ * @since 0.1
+ */
+VTG_API int vtg_gear_transmission_add_drive(vtg_system_builder *b, const vtg_params *params,
+                                            const vtg_gear_drive_spec *spec);
 
 /**
  * Set a constant motor torque of a built system's transmission @p prefix (N m).

@@ -25,6 +25,7 @@
 #include "vtgear/integrator.h"
 #include "vtgear/output.h"
 #include "vtgear/signal.h"
+#include "vtgear/traction.h"
 #include "vtgear/gear.h"
 #include "vtgear/contact.h"
 #include "vtgear/wheelset.h"

@@ -65,5 +65,6 @@ int vtg__gear_mesh_force(const vtg_gear_mesh *m, const double q[], const double 
 void vtg__gear_mesh_record(vtg_gear_mesh *m, int contact);
 double vtg__gear_mesh_s(const vtg_gear_mesh *m);
 double vtg__gear_mesh_h(const vtg_gear_mesh *m);
+double vtg__gear_mesh_lp(const vtg_gear_mesh *m); /* housing CG to pinion centre (m) */
 
 #endif

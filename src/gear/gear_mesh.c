@@ -186,3 +186,4 @@ int vtg_gear_mesh_eccentric_inertia(const vtg_gear_mesh *m, double thp, double w
 /* For the rig (sign conventions). */
 double vtg__gear_mesh_s(const vtg_gear_mesh *m) { return m->s; }
 double vtg__gear_mesh_h(const vtg_gear_mesh *m) { return m->h; }
+double vtg__gear_mesh_lp(const vtg_gear_mesh *m) { return m->lp; }

@@ -21,16 +21,16 @@ static const struct {
 } COLS[] = {
   {"time_s", NULL, "s"},
   {"speed_m_s", "carbody.x.vel", "m/s"},
-  {"dmf_N", "mesh1.dmf", "N"},
+  {"dmf_N", "drive1.mesh.dmf_N", "N"},
   {"lcf_left_N", "wheel_rail1.left.fx", "N"},
   {"lcf_right_N", "wheel_rail1.right.fx", "N"},
   {"bogie_lat_acc_m_s2", "bogie1.y.acc", "m/s^2"},
   {"bogie_vert_acc_m_s2", "bogie1.z.acc", "m/s^2"},
   {"gearbox_lat_acc_m_s2", "gearbox1.y.acc", "m/s^2"},
   {"gearbox_vert_acc_m_s2", "gearbox1.z.acc", "m/s^2"},
-  {"pinion_lat_acc_m_s2", "pinion1.y.acc", "m/s^2"},
-  {"pinion_vert_acc_m_s2", "pinion1.z.acc", "m/s^2"},
-  {"pinion_ang_acc_rad_s2", "pinion1.rot.acc", "rad/s^2"},
+  {"pinion_lat_acc_m_s2", "drive1.pinion.y.acc", "m/s^2"},
+  {"pinion_vert_acc_m_s2", "drive1.pinion.z.acc", "m/s^2"},
+  {"pinion_ang_acc_rad_s2", "drive1.pinion.rot.acc", "rad/s^2"},
   {"gear_ang_acc_rad_s2", "wheelset1.beta.acc", "rad/s^2"},
   {"wheel_left_ang_acc_rad_s2", "wheelset1.beta.acc", "rad/s^2"},  /* rigid wheelset: both wheels turn with the axle */
   {"wheel_right_ang_acc_rad_s2", "wheelset1.beta.acc", "rad/s^2"},
@@ -40,7 +40,7 @@ static const struct {
   {"wheel_right_long_force_N", "wheel_rail1.right.fx", "N"},
   {"wheel_right_lat_force_N", "wheel_rail1.right.fy", "N"},
   {"wheel_right_vert_force_N", "wheel_rail1.right.fz", "N"},
-  {"mesh_contact", "mesh1.contact", "1"}, /* 1 drive flanks, 0 separated (inside the backlash), -1 back flanks */
+  {"mesh_contact", "drive1.mesh.contact", "1"}, /* 1 drive flanks, 0 separated (inside the backlash), -1 back flanks */
 };
 enum { NCOL = sizeof COLS / sizeof COLS[0], NAME_LEN = 48, MAX_WS = 4 };
 static int column(const char *name);
@@ -435,7 +435,7 @@ static int cols_build(vtg_vehicle_run *r)
       if (!COLS[c].channel) continue;
       char chn[64];
       snprintf(chn, sizeof chn, "%s", COLS[c].channel);
-      char *dot = strchr(chn, '.'); /* the body's number precedes the first dot: "mesh1.dmf", "bogie1.y.acc" */
+      char *dot = strchr(chn, '.'); /* the body's number precedes the first dot: "drive1.mesh.dmf_N", "bogie1.y.acc" */
       const int bogie = strncmp(chn, "bogie", 5) == 0;
       if (dot && dot > chn && dot[-1] == '1') dot[-1] = (char)('1' + (bogie ? r->ws[w] / 2 : r->ws[w]));
       if ((rc = vtg_system_find_channel(r->sys, chn, &r->ch[col]))) return rc;

@@ -164,16 +164,9 @@ int vtg__vehicle_contact_approach(struct vtg_wheel_rail *e, double load, double 
 /* The traction transmission of the four axles (src/vehicle/transmission.c). */
 struct vtg_gear_mesh;
 typedef struct vtg__vehicle_drive {
-  struct vtg_gear_mesh *mesh;   /* mesh element of this axle (owned), pinion ahead/behind set per axle */
-  double omega_p, omega_g;      /* nominal pinion and gear speeds (rad/s) */
-  double slp;                   /* s l_p: pinion x relative to the housing CG (m, signed) */
-  double seat_y;                /* gear seat y relative to the wheelset CG (m) */
-  size_t nws;                   /* wheelset coordinates in the mesh callback (6 rigid, 6 + N flexible) */
-  double *map;                  /* 4 x nws (owned): gear-seat y, z, rotation about +y, roll about +x per wheelset coordinate */
-  double b2_12, c_mesh;         /* b^2/12 (m^2): the mesh's roll moment arm squared; mesh damping (N s/m) */
+  struct vtg_gear_mesh *mesh; /* mesh element of this axle's drive (owned by its component in the system) */
+  double omega_p, omega_g;    /* nominal pinion and gear speeds (rad/s) */
   size_t dof_rotor, dof_pinion_y, dof_pinion_z, dof_pinion_rot, dof_pinion_phi;
-  size_t nq, *dofs;             /* the mesh component's coordinates (owned): pinion, wheelset, housing */
-  double *lq, *lqd, *lf;        /* their values, rates and forces (one owned block of 3 nq) */
 } vtg__vehicle_drive;
 
 typedef struct vtg__vehicle_transmission {
@@ -181,21 +174,20 @@ typedef struct vtg__vehicle_transmission {
   double motor_torque;       /* T_m of the characteristic at the running speed (N m) */
   double axle_force;         /* T_m i / r: tractive force per axle through the lossless mesh (N) */
   double mesh_force;         /* T_m / r_b1: static mesh force (N) */
-  double pinion_mass, pinion_inertia, base_radius_pinion, ratio;
+  double pinion_mass, pinion_inertia, base_radius_pinion, mesh_stiffness_mean, ratio;
 } vtg__vehicle_transmission;
 
-/* Add rotor, coupling, pinion (Y, Z, rotation, roll; DOFs rotor<j>.rot, pinion<j>.y/.z/.rot/.phi, rotations as
- * perturbations of the nominal spin, positive about -y) and the gear mesh of every axle to a car built with
- * separate_pinion = 1, for constant-speed running at @p speed with the motor torque of the traction
- * characteristic (traction.*) at that speed and the equal resistance at each wheelset. Output channels
- * mesh<j>.dmf (N), mesh<j>.dte (m), mesh<j>.contact, mesh<j>.roll_moment (N m, on the pinion). The object owns
- * the mesh elements and must outlive
- * the system. */
+/* Add the drive of every axle to a car built with separate_pinion = 1 through the gear subsystem's public
+ * vtg_gear_transmission_add_drive (prefix drive<j>: DOFs drive<j>.rotor.rot, drive<j>.pinion.y/.z/.rot/.phi,
+ * rotations as perturbations of the nominal spin, positive about -y; channels drive<j>.mesh.dmf_N, .dte_m,
+ * .contact, .roll_moment_N_m, ...), for constant-speed running at @p speed with the motor torque of the
+ * traction characteristic (traction.*) at that speed and the equal resistance at each wheelset. The meshes
+ * belong to the system's components. */
 int vtg__vehicle_add_transmission(vtg_context *ctx, const vtg_params *p, struct vtg_system_builder *b,
                                   const vtg__vehicle_car *car, const vtg__vehicle_static_inputs *in, double speed,
                                   double wheel_radius, int constant_speed, vtg__vehicle_transmission **out);
 void vtg__vehicle_transmission_destroy(vtg__vehicle_transmission *tr);
-/* The meshes are solver components that record every accepted step (vtg_gear_mesh_accept): losses of contact
+/* The meshes are solver components that record every accepted step: losses of contact
  * and entries into back-flank contact of axle j (0..3) since the build or the last reset. */
 void vtg__vehicle_transmission_reset_counters(vtg__vehicle_transmission *tr);
 int vtg__vehicle_transmission_counters(const vtg__vehicle_transmission *tr, int j, size_t *separations,

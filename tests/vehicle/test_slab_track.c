@@ -107,10 +107,10 @@ static size_t run(vtg_context *ctx, const vtg_params *p, model *m, double settle
     printf("  integrator: %s\n", vtg_context_last_message(ctx));
     return 0;
   }
-  static const char *const names[NCH] = {"mesh1.dmf", "wheel_rail1.left.normal", "wheel_rail1.right.normal",
+  static const char *const names[NCH] = {"drive1.mesh.dmf_N", "wheel_rail1.left.normal", "wheel_rail1.right.normal",
                                          "wheel_rail4.left.normal", "bogie1.z.acc", "bogie1.y.acc", "gearbox1.z.acc",
                                          "gearbox1.y.acc", "wheel_rail1.left.fx", "wheel_rail1.right.fx",
-                                         "pinion1.rot.acc", "wheel_rail2.left.normal", "wheel_rail2.right.normal",
+                                         "drive1.pinion.rot.acc", "wheel_rail2.left.normal", "wheel_rail2.right.normal",
                                          "wheel_rail3.left.normal", "wheel_rail3.right.normal",
                                          "wheel_rail4.right.normal"};
   size_t ch[NCH];

@@ -62,8 +62,8 @@ static size_t run(vtg_context *ctx, const vtg_params *p, model *m, double settle
     return 0;
   }
   const double dt = vtg_integrator_dt(it);
-  static const char *const names[NCH] = {"mesh1.dmf", "wheel_rail1.left.fx", "wheel_rail1.right.fx",
-                                         "pinion1.rot.acc", "bogie1.z.acc", "gearbox1.z.acc"};
+  static const char *const names[NCH] = {"drive1.mesh.dmf_N", "wheel_rail1.left.fx", "wheel_rail1.right.fx",
+                                         "drive1.pinion.rot.acc", "bogie1.z.acc", "gearbox1.z.acc"};
   size_t ch[NCH];
   for (int c = 0; c < NCH; ++c)
     if (vtg_system_find_channel(m->sys, names[c], &ch[c])) {
@@ -142,7 +142,7 @@ static void roll_check(vtg_context *ctx, const vtg_params *p, double V, double d
         double qdd[256], mom = NAN, kth = 0;
         size_t ch;
         vtg_system_evaluate(m.sys, qdd);
-        if (vtg_system_find_channel(m.sys, "mesh1.roll_moment", &ch) == VTG_OK) vtg_system_sample(m.sys, 1, &ch, &mom);
+        if (vtg_system_find_channel(m.sys, "drive1.mesh.roll_moment_N_m", &ch) == VTG_OK) vtg_system_sample(m.sys, 1, &ch, &mom);
         vtg_gear_pair_create(ctx, q0, &pair);
         vtg_gear_pair_mesh_stiffness(pair, q[m.tr->drive[0].dof_pinion_rot], &kth);
         vtg_gear_pair_destroy(pair);

@@ -1,11 +1,11 @@
 /* Traction characteristic, adhesion, Davis running resistance and the longitudinal dynamics of the
- * acceleration run (include/vtgear/vehicle.h; equations in docs/vehicle.md §3). */
+ * acceleration run (include/vtgear/traction.h; equations in docs/vehicle.md §3). */
 #include <math.h>
 #include <string.h>
 
 #include "core/internal.h"
 #include "params/param_def.h"
-#include "vtgear/vehicle.h"
+#include "vtgear/traction.h"
 
 enum { MODEL_FORCE_POWER = 0, MODEL_S18 = 1 };
 enum { ADH_S18_DRY = 0, ADH_S18_WET = 1, ADH_CONSTANT = 2, ADH_NONE = 3 };

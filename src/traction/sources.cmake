@@ -1,0 +1,1 @@
+list(APPEND VTG_SOURCES ${CMAKE_CURRENT_LIST_DIR}/traction.c)
