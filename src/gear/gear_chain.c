@@ -55,7 +55,9 @@ int vtg_gear_transmission_add(vtg_system_builder *b, const vtg_params *params, c
   const char *fn = "vtg_gear_transmission_add";
   if (!b) return VTG_E_INVALID_ARG;
   vtg_context *ctx = vtg__builder_context(b);
-  int rc = vtg__check_ptr(ctx, wheel_rot_dof, fn, "wheel_rot_dof");
+  int rc = vtg__check_ptr(ctx, params, fn, "params");
+  if (!rc) rc = vtg__check_ptr(ctx, prefix, fn, "prefix");
+  if (!rc) rc = vtg__check_ptr(ctx, wheel_rot_dof, fn, "wheel_rot_dof");
   if (rc) return rc;
   size_t wrot, wy, wz, mpitch;
   if ((rc = find(b, ctx, wheel_rot_dof, "wheel rotation", &wrot)) || (rc = find(b, ctx, wheel_y_dof, "wheel lateral", &wy)) ||
@@ -81,11 +83,13 @@ int vtg_gear_transmission_add_mapped(vtg_system_builder *b, const vtg_params *pa
   const char *fn = "vtg_gear_transmission_add_mapped";
   if (!b) return VTG_E_INVALID_ARG;
   vtg_context *ctx = vtg__builder_context(b);
+  int rc = vtg__check_ptr(ctx, params, fn, "params");
+  if (!rc) rc = vtg__check_ptr(ctx, prefix, fn, "prefix");
+  if (rc) return rc;
   if (n_wheel_dofs == 0) return vtg__fail(ctx, VTG_E_DIM, "%s: n_wheel_dofs is 0", fn);
   if (!wheel_dofs || !wheel_map) return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: wheel_dofs or wheel_map is NULL", fn);
   size_t mpitch;
-  int rc = find(b, ctx, motor_pitch_dof, "motor pitch", &mpitch);
-  if (rc) return rc;
+  if ((rc = find(b, ctx, motor_pitch_dof, "motor pitch", &mpitch))) return rc;
   return add_short(b, params, prefix, motor_shaft_marker, mpitch, pinion_seat_marker, n_wheel_dofs, wheel_dofs,
                    wheel_map, motor_torque);
 }

@@ -133,7 +133,11 @@ const vtg_param_def vtg__gear_param_table[] = {
   VTG_REAL("gear.rig.load_damping", "N m s/rad", 1.5e3, 0.0, 1.0e7,
            "slope of the resisting torque against wheelset speed about the operating point (holds the speed)",
            "estimate: speed time constant ~0.1 s with the wheelset inertia; stands for creep-force damping"),
-  VTG_REAL("gear.rig.time_step", "s", 1.0e-5, 1.0e-8, 1.0e-3, "fixed time step of the rig integrator (RK4)",
+  VTG_CHOICE("gear.rig.integrator", "rk4|zhai|newmark", "rk4",
+             "time integrator of the rig (vtg_integrator: classical RK4, Zhai's explicit method or Newmark)",
+             "choice: RK4 reproduces the rig's figures of the stand-alone RK4 it had before it was built on the "
+             "system builder (docs/gear.md, the rig)"),
+  VTG_REAL("gear.rig.time_step", "s", 1.0e-5, 1.0e-8, 1.0e-3, "fixed time step of the rig integrator (gear.rig.integrator)",
            "numerical choice: 40 steps per mesh period at 300 km/h"),
   VTG_REAL("gear.rig.sample_rate", "Hz", 25000.0, 100.0, 1.0e7, "output sample rate (rounded to whole steps)",
            "above 2 x (2 f_mesh) = 9.8 kHz at 300 km/h"),
