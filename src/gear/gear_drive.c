@@ -164,13 +164,19 @@ static const vtg_component_ops MESH_OPS = {"gear_mesh", mesh_eval, mesh_commit, 
 
 vtg_gear_mesh *vtg__gear_mesh_comp_mesh(vtg__gear_mesh_comp *c) { return c ? c->mesh : NULL; }
 
-vtg__gear_mesh_comp *vtg__gear_find_mesh_comp(const vtg_system *sys, const char *prefix)
+/* The component "<prefix>.<what>" of kind ops->kind, NULL if there is none. */
+static void *find_comp(const vtg_system *sys, const char *prefix, const char *what, const vtg_component_ops *ops)
 {
   char n[VTG__GEAR_NAME_LEN];
-  snprintf(n, sizeof n, "%s.mesh", prefix);
+  snprintf(n, sizeof n, "%s.%s", prefix, what);
   size_t idx;
-  if (vtg_system_find_element(sys, n, &idx) || strcmp(vtg_system_element_kind(sys, idx), MESH_OPS.kind) != 0) return NULL;
+  if (vtg_system_find_element(sys, n, &idx) || strcmp(vtg_system_element_kind(sys, idx), ops->kind) != 0) return NULL;
   return vtg__system_component(sys, n);
+}
+
+vtg__gear_mesh_comp *vtg__gear_find_mesh_comp(const vtg_system *sys, const char *prefix)
+{
+  return find_comp(sys, prefix, "mesh", &MESH_OPS);
 }
 
 /* ------------------------------------------------------------------------------------------ motor */
@@ -217,11 +223,7 @@ static const vtg_component_ops MOTOR_OPS = {"motor_torque", motor_eval, NULL, mo
 
 vtg__gear_motor_comp *vtg__gear_find_motor_comp(const vtg_system *sys, const char *prefix)
 {
-  char n[VTG__GEAR_NAME_LEN];
-  snprintf(n, sizeof n, "%s.motor", prefix);
-  size_t idx;
-  if (vtg_system_find_element(sys, n, &idx) || strcmp(vtg_system_element_kind(sys, idx), MOTOR_OPS.kind) != 0) return NULL;
-  return vtg__system_component(sys, n);
+  return find_comp(sys, prefix, "motor", &MOTOR_OPS);
 }
 
 void vtg__gear_motor_set_constant(vtg__gear_motor_comp *m, double torque)

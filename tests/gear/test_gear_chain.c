@@ -1,6 +1,8 @@
 /* The transmission chain as components of a coupled system: built on the solver's builder, run with
- * the solver's RK4 and Zhai integrators, against the stand-alone rig (same physics, independent
- * assembly and integrator) and the static balance; channel names, counters and error paths. */
+ * the solver's RK4 and Zhai integrators, against the rig (the same drive components, built by the rig's own
+ * code with its own load, start and sampling: a consistency check of the short form
+ * vtg_gear_transmission_add, not an independent model) and the static balance; channel names, counters and
+ * error paths. */
 #include <math.h>
 #include <string.h>
 #include "harness.h"
