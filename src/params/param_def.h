@@ -46,6 +46,7 @@ extern const vtg_param_def vtg__contact_param_table[];
 extern const vtg_param_def vtg__track_param_table[];
 extern const vtg_param_def vtg__wheelset_param_table[];
 extern const vtg_param_def vtg__vehicle_param_table[];
+extern const vtg_param_def vtg__traction_param_table[];
 
 /* The merged registry (built once, read-only). */
 size_t vtg__param_registry_size(void);

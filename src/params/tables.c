@@ -9,6 +9,7 @@ static const vtg_param_def *const tables[] = {
   vtg__track_param_table,
   vtg__wheelset_param_table,
   vtg__vehicle_param_table,
+  vtg__traction_param_table, /* after the vehicle's: the registry order of the keys is unchanged */
 };
 
 size_t vtg__param_registry_size(void)

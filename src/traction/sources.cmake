@@ -1,1 +1,2 @@
 list(APPEND VTG_SOURCES ${CMAKE_CURRENT_LIST_DIR}/traction.c)
+list(APPEND VTG_SOURCES ${CMAKE_CURRENT_LIST_DIR}/traction_params.c)
