@@ -71,7 +71,8 @@ int main(void)
   t0 = now();
   if (vtg_gear_rig_run(rig, d, rows * VTG_GEAR_RIG_NCHAN)) return 1;
   double el = now() - t0;
-  printf("rig: 2 s simulated (200000 RK4 steps of 1e-5 s, 5 DOF) in %.3f s: %.2f us per step\n", el, el / 2e5 * 1e6);
+  printf("rig: 2 s simulated (200000 steps of 1e-5 s, gear.rig.integrator default RK4, 6 DOF system) in %.3f s: %.2f us per step\n", el,
+         el / 2e5 * 1e6);
   free(d);
   vtg_gear_rig_destroy(rig);
   vtg_params_destroy(p);
