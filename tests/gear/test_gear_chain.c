@@ -155,6 +155,98 @@ static void flexible(vtg_context *ctx, vtg_params *p)
   vtg_wheelset_destroy(ws);
 }
 
+/* The drive with housing DOFs (vtg_gear_transmission_add_drive, as the car uses it): the pinion coordinates
+ * are relative to the housing, so a common vertical translation of pinion, housing and gear seat leaves the
+ * DTE as it is (closed form: DTE depends on z_p - z_seat only), and a housing pitch that carries the pinion
+ * (z_p = -s l_p beta) gives the DTE of the same absolute pinion displacement without housing motion. */
+static double drive_dte(vtg_context *ctx, vtg_params *p, const double *qset, vtg_system **keep)
+{
+  vtg_system_builder *b = NULL;
+  vtg_system_builder_create(ctx, p, &b);
+  vtg_system_builder_set_gravity(b, 0.0);
+  size_t w[3], h[3];
+  const char *wn[3] = {"ws.y", "ws.z", "ws.rot"}, *hn[3] = {"gb.y", "gb.z", "gb.pitch"};
+  for (int i = 0; i < 3; ++i) {
+    vtg_system_builder_add_dof(b, wn[i], i == 2 ? 130.0 : 1600.0, i == 2 ? "rad" : "m", &w[i]);
+    vtg_system_builder_add_dof(b, hn[i], i == 2 ? 20.0 : 400.0, i == 2 ? "rad" : "m", &h[i]);
+  }
+  double lp = 0, map[12] = {0};
+  vtg_params_get(p, "gear.housing.pinion_offset", &lp);
+  for (int r = 0; r < 3; ++r) map[r * 3 + r] = 1.0; /* y, z, rotation; roll row 0 */
+  vtg_gear_drive_spec s = {0};
+  s.prefix = "h";
+  s.motor_pitch_dof = VTG_GEAR_NO_DOF;
+  memcpy(s.housing_dofs, h, sizeof h);
+  s.pinion_offset = lp; /* s l_p with the pinion ahead (s = +1, the default) */
+  s.n_wheel_dofs = 3;
+  s.wheel_dofs = w;
+  s.wheel_map = map;
+  s.caller_hints = 0;
+  int rc = vtg_gear_transmission_add_drive(b, p, &s);
+  vtg_system *sys = NULL;
+  if (!rc) rc = vtg_system_build(b, &sys);
+  vtg_system_builder_destroy(b);
+  if (rc) return NAN;
+  size_t n = vtg_system_dof_count(sys), i, ch;
+  double *q = calloc(n, sizeof *q), *qd = calloc(n, sizeof *qd), dte = NAN;
+  const char *names[4] = {"h.pinion.rot", "h.pinion.z", "gb.z", "gb.pitch"};
+  const char *extra[2] = {"ws.z", NULL};
+  for (int k = 0; k < 4; ++k)
+    if (!vtg_system_find_dof(sys, names[k], &i)) q[i] = qset[k];
+  if (!vtg_system_find_dof(sys, extra[0], &i)) q[i] = qset[4];
+  vtg_system_set_state(sys, 0.0, q, qd);
+  if (!vtg_system_evaluate(sys, NULL) && !vtg_system_find_channel(sys, "h.mesh.dte_m", &ch)) vtg_system_sample(sys, 1, &ch, &dte);
+  free(q);
+  free(qd);
+  if (keep) *keep = sys;
+  else vtg_system_destroy(sys);
+  return dte;
+}
+
+static void housing(vtg_context *ctx, vtg_params *p)
+{
+  double lp = 0;
+  vtg_params_get(p, "gear.housing.pinion_offset", &lp);
+  const double th = 2e-4, dz = 3e-4, beta = 1e-3;
+  const double base[5] = {th, 0, 0, 0, 0}, lifted[5] = {th, dz, dz, 0, dz};
+  const double pitched[5] = {th, -lp * beta, 0, beta, 0}, absolute[5] = {th, -lp * beta, 0, 0, 0};
+  vtg_system *sys = NULL;
+  const double d0 = drive_dte(ctx, p, base, &sys), d1 = drive_dte(ctx, p, lifted, NULL);
+  const double d2 = drive_dte(ctx, p, pitched, NULL), d3 = drive_dte(ctx, p, absolute, NULL);
+  printf("     housing drive: DTE %.6e m; lifted %.3e m off; pitched %.6e vs absolute %.6e m\n", d0, d1 - d0, d2, d3);
+  CHECK(isfinite(d0) && d0 > 0.0, "drive with housing DOFs builds and meshes (DTE %.3g m)", d0);
+  CHECK(fabs(d1 - d0) <= 1e-15, "common lift of pinion, housing and gear seat leaves the DTE (%.2g m off)", d1 - d0);
+  CHECK(fabs(d2 - d3) <= 1e-15 && fabs(d3 - d0) > 1e-7,
+        "housing pitch carrying the pinion = the same absolute pinion z without housing motion (%.2g m off)", d2 - d3);
+  size_t e;
+  CHECK(sys && vtg_system_find_element(sys, "h.mesh", &e) == VTG_OK && vtg_system_find_element(sys, "h.motor", &e) != VTG_OK,
+        "no motor component unless spec.motor is set");
+  vtg_system_destroy(sys);
+  /* argument errors */
+  vtg_system_builder *b = NULL;
+  vtg_system_builder_create(ctx, p, &b);
+  size_t w;
+  vtg_system_builder_add_dof(b, "w", 100, "rad", &w);
+  const double map[4] = {0, 0, 1, 0};
+  vtg_gear_drive_spec s = {0};
+  s.prefix = "x";
+  s.motor_pitch_dof = VTG_GEAR_NO_DOF;
+  s.housing_dofs[0] = s.housing_dofs[1] = s.housing_dofs[2] = VTG_GEAR_NO_DOF;
+  s.wheel_dofs = &w;
+  s.wheel_map = map;
+  CHECK_STATUS(vtg_gear_transmission_add_drive(b, p, NULL), VTG_E_INVALID_ARG, ctx, "NULL spec");
+  CHECK_STATUS(vtg_gear_transmission_add_drive(b, p, &s), VTG_E_DIM, ctx, "no gear-seat DOF");
+  s.n_wheel_dofs = 1;
+  s.housing_dofs[1] = 99;
+  CHECK_STATUS(vtg_gear_transmission_add_drive(b, p, &s), VTG_E_DIM, ctx, "unregistered housing DOF");
+  s.housing_dofs[1] = VTG_GEAR_NO_DOF;
+  s.pinion_speed = NAN;
+  CHECK_STATUS(vtg_gear_transmission_add_drive(b, p, &s), VTG_E_NONFINITE, ctx, "NaN pinion speed");
+  s.pinion_speed = 0.0;
+  CHECK_STATUS(vtg_gear_transmission_add_drive(b, p, &s), VTG_OK, ctx, "fixed-housing drive without motor");
+  vtg_system_builder_destroy(b);
+}
+
 int main(void)
 {
   vtg_context *ctx = NULL;
@@ -253,6 +345,7 @@ int main(void)
   vtg_integrator_destroy(it);
   vtg_system_destroy(c.sys);
   flexible(ctx, p);
+  housing(ctx, p);
   /* add errors */
   vtg_system_builder *b = NULL;
   vtg_system_builder_create(ctx, p, &b);
