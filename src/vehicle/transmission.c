@@ -37,7 +37,7 @@ void vtg__vehicle_transmission_destroy(vtg__vehicle_transmission *tr) { vtg__fre
 
 /* The pair's data the car needs (the same for every axle: the pinion position changes only the mesh). */
 typedef struct {
-  double mp, Ip, rb1, rb2, ratio, kmean, kmax, cmesh;
+  double mp, Ip, rb1, ratio, kmean;
 } pair_data;
 
 static int read_pair(vtg_context *ctx, const vtg_params *p, pair_data *pd)
@@ -45,9 +45,8 @@ static int read_pair(vtg_context *ctx, const vtg_params *p, pair_data *pd)
   vtg_gear_pair *pair = NULL;
   int rc = vtg_gear_pair_create(ctx, p, &pair);
   if (rc) return rc;
-  const char *keys[] = {"mass_pinion", "inertia_pinion", "base_radius_pinion", "base_radius_wheel", "ratio",
-                        "mesh_stiffness_mean", "mesh_stiffness_max", "mesh_damping"};
-  double *dst[] = {&pd->mp, &pd->Ip, &pd->rb1, &pd->rb2, &pd->ratio, &pd->kmean, &pd->kmax, &pd->cmesh};
+  const char *keys[] = {"mass_pinion", "inertia_pinion", "base_radius_pinion", "ratio", "mesh_stiffness_mean"};
+  double *dst[] = {&pd->mp, &pd->Ip, &pd->rb1, &pd->ratio, &pd->kmean};
   for (size_t i = 0; i < sizeof keys / sizeof keys[0] && !rc; ++i) rc = vtg_gear_pair_get(pair, keys[i], dst[i]);
   vtg_gear_pair_destroy(pair);
   return rc;
@@ -73,32 +72,13 @@ static int seat_map(const vtg__vehicle_car *car, const vtg__vehicle_static_input
   return VTG_OK;
 }
 
-/* How stiff the mesh is, for the stable step and Newmark: along the line of action on the pinion rotation and
- * z and the axle spin, the roll's k_max b^2/12, and for a flexible wheelset the modes' share through the
- * gear-seat rotation and z rows. */
-static int add_hints(vtg_system_builder *b, const vtg__vehicle_drive *d, const pair_data *pd, size_t ws, size_t nws,
-                     const double *map, double b2_12)
-{
-  const double km = pd->kmean, cm = pd->cmesh, rb1 = pd->rb1, rb2 = pd->rb2;
-  int rc;
-  if ((rc = vtg_system_builder_add_stiffness_hint(b, d->dof_pinion_rot, d->dof_pinion_rot, km * rb1 * rb1, cm * rb1 * rb1)) ||
-      (rc = vtg_system_builder_add_stiffness_hint(b, ws + 4, ws + 4, km * rb2 * rb2, cm * rb2 * rb2)) ||
-      (rc = vtg_system_builder_add_stiffness_hint(b, d->dof_pinion_z, d->dof_pinion_z, km, cm)) ||
-      (rc = vtg_system_builder_add_stiffness_hint(b, d->dof_pinion_phi, d->dof_pinion_phi, pd->kmax * b2_12, cm * b2_12)))
-    return rc;
-  for (size_t k = 6; k < nws && !rc; ++k) {
-    const double g2 = rb2 * rb2 * map[2 * nws + k] * map[2 * nws + k] + map[nws + k] * map[nws + k];
-    rc = vtg_system_builder_add_stiffness_hint(b, ws + k, ws + k, km * g2, cm * g2);
-  }
-  return rc;
-}
-
 /* The car's wiring of one drive: which of its bodies carry the pinion seat and the motor shaft end, the
- * wheelset the gear seat follows, the housing coordinates; then the drive of the gear subsystem. */
+ * wheelset the gear seat follows, the housing coordinates; then the drive of the gear subsystem (which also
+ * declares how stiff the mesh is, k_max h h^T along the DTE gradient, for the stable step and Newmark). */
 typedef struct {
   const vtg__vehicle_car *car;
   const vtg__vehicle_static_inputs *in;
-  double g0, mxo, mzo, my, bw, speed, wheel_radius, Tm;
+  double g0, mxo, mzo, my, speed, wheel_radius, Tm;
   pair_data pd;
 } car_drive_inputs;
 
@@ -139,7 +119,6 @@ static int add_drive(vtg_context *ctx, vtg_params *pp, vtg_system_builder *b, co
   d->omega_p = s.pinion_speed;
   s.gravity = ci->g0;
   s.coupling_preload = -ci->Tm; /* the operating point starts untwisted */
-  s.caller_hints = 1;
   s.mesh = &d->mesh;
   if (!rc) rc = vtg_gear_transmission_add_drive(b, pp, &s);
   const char *sfx[5] = {"rotor.rot", "pinion.y", "pinion.z", "pinion.rot", "pinion.phi"};
@@ -154,7 +133,6 @@ static int add_drive(vtg_context *ctx, vtg_params *pp, vtg_system_builder *b, co
   if (!rc && constant_speed && !(rc = vtg_system_builder_add_load(b, d->dof_rotor, ci->Tm)) &&
       !(rc = vtg_system_builder_add_load(b, car->motor[j] + 3, ci->Tm)))
     rc = vtg_system_builder_add_load(b, ws + 0, -axle_force);
-  if (!rc) rc = add_hints(b, d, &ci->pd, ws, nws, map, ci->bw * ci->bw / 12.0);
   vtg__free(map);
   vtg__free(wd);
   return rc;
@@ -177,7 +155,7 @@ int vtg__vehicle_add_transmission(vtg_context *ctx, const vtg_params *p, vtg_sys
   if (car->ws_n < 6) return vtg__fail(ctx, VTG_E_RANGE, "%s: %zu wheelset coordinates (6 or more needed)", func, car->ws_n);
   car_drive_inputs ci = {.car = car, .in = in, .speed = speed, .wheel_radius = wheel_radius};
   struct { const char *key; double *v; } keys[] = {
-    {"core.gravity", &ci.g0}, {"gear.face_width", &ci.bw}, {"vehicle.motor.x_offset", &ci.mxo},
+    {"core.gravity", &ci.g0}, {"vehicle.motor.x_offset", &ci.mxo},
     {"vehicle.motor.z_offset", &ci.mzo}, {"vehicle.motor.y", &ci.my}};
   for (size_t i = 0; i < sizeof keys / sizeof keys[0]; ++i)
     if ((rc = vtg__param_get(p, keys[i].key, keys[i].v))) return vtg__fail(ctx, rc, "%s: cannot read '%s'", func, keys[i].key);
