@@ -6,5 +6,7 @@ list(APPEND VTG_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/atomic_file.c
   ${CMAKE_CURRENT_LIST_DIR}/blas.c
   ${CMAKE_CURRENT_LIST_DIR}/format.c
-  ${CMAKE_CURRENT_LIST_DIR}/table.c)
+  ${CMAKE_CURRENT_LIST_DIR}/table.c
+  ${CMAKE_CURRENT_LIST_DIR}/stats.c
+  ${CMAKE_CURRENT_LIST_DIR}/band_solve.c)
 list(APPEND VTG_SOURCES ${CMAKE_CURRENT_LIST_DIR}/core_params.c)

@@ -7,6 +7,7 @@
 #include <gsl/gsl_fft_real.h>
 
 #include "core/internal.h"
+#include "core/numerics.h"
 #include "vtgear/signal.h"
 
 #ifndef M_PI
@@ -33,17 +34,12 @@ int vtg_signal_stats(vtg_context *ctx, const double *x, size_t n, double *mean, 
   VTG__REQUIRE_CTX(ctx);
   int rc = check_x(ctx, fn, x, n, 1);
   if (rc) return rc;
-  double s1 = 0.0, s2 = 0.0, mn = x[0], mx = x[0];
-  for (size_t i = 0; i < n; ++i) {
-    s1 += x[i];
-    s2 += x[i] * x[i];
-    if (x[i] < mn) mn = x[i];
-    if (x[i] > mx) mx = x[i];
-  }
-  if (mean) *mean = s1 / (double)n;
-  if (rms) *rms = sqrt(s2 / (double)n);
-  if (min) *min = mn;
-  if (max) *max = mx;
+  vtg__stats st;
+  vtg__stats_strided(x, n, 1, &st);
+  if (mean) *mean = vtg__stats_mean(&st);
+  if (rms) *rms = vtg__stats_rms(&st);
+  if (min) *min = st.min;
+  if (max) *max = st.max;
   return VTG_OK;
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/internal.h"
+#include "core/numerics.h"
 #include "solver/provenance.h"
 #include "solver/system_impl.h"
 #include "vtgear/output.h"
@@ -185,25 +186,21 @@ int vtg_output_stats(vtg_context *ctx, size_t rows, size_t cols, const double *d
   if (!(sample_interval > 0.0) || !isfinite(sample_interval))
     return vtg__fail(ctx, VTG_E_RANGE, "%s: sample_interval = %g must be > 0", fn, sample_interval);
   if (!isfinite(t0) || isnan(t_settle)) return vtg__fail(ctx, VTG_E_NONFINITE, "%s: t0 or t_settle is not finite", fn);
-  double s2 = 0.0, s1 = 0.0, mx = -INFINITY, mn = INFINITY;
-  size_t cnt = 0;
-  for (size_t r = 0; r < rows; ++r) {
-    double t = t0 + (double)r * sample_interval;
-    if (t < t_settle - 1e-9 * sample_interval) continue;
-    double v = data[r * cols + col];
-    if (!isfinite(v)) return vtg__fail(ctx, VTG_E_NONFINITE, "%s: sample at row %zu (t = %g s) is not finite", fn, r, t);
-    s1 += v;
-    s2 += v * v;
-    if (v > mx) mx = v;
-    if (v < mn) mn = v;
-    ++cnt;
-  }
-  if (cnt == 0)
+  /* the rows at or after t_settle: t grows with the row, so they are the table's tail from r0 */
+  size_t r0 = 0;
+  while (r0 < rows && t0 + (double)r0 * sample_interval < t_settle - 1e-9 * sample_interval) ++r0;
+  for (size_t r = r0; r < rows; ++r)
+    if (!isfinite(data[r * cols + col]))
+      return vtg__fail(ctx, VTG_E_NONFINITE, "%s: sample at row %zu (t = %g s) is not finite", fn, r,
+                       t0 + (double)r * sample_interval);
+  if (r0 == rows)
     return vtg__fail(ctx, VTG_E_DIM, "%s: no sample at or after t_settle = %g s (%zu rows from t0 = %g s)", fn, t_settle,
                      rows, t0);
-  if (rms) *rms = sqrt(s2 / (double)cnt);
-  if (max) *max = mx;
-  if (min) *min = mn;
-  if (mean) *mean = s1 / (double)cnt;
+  vtg__stats st;
+  vtg__stats_strided(data + r0 * cols + col, rows - r0, cols, &st);
+  if (rms) *rms = vtg__stats_rms(&st);
+  if (max) *max = st.max;
+  if (min) *min = st.min;
+  if (mean) *mean = vtg__stats_mean(&st);
   return VTG_OK;
 }

@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include "core/internal.h"
+#include "core/numerics.h"
 #include "params/param_def.h"
 #include "vehicle/vehicle_internal.h"
 #include "vtgear/gear.h"
@@ -443,19 +444,24 @@ static int cols_build(vtg_vehicle_run *r)
   return VTG_OK;
 }
 
+/* RMS and maximum of column c over the recorded rows (NaN without rows) */
+static vtg__stats col_stats(const vtg_vehicle_run *r, int c)
+{
+  vtg__stats st;
+  vtg__stats_strided(r->data + c, r->rows, r->ncol, &st);
+  return st;
+}
+
 static double col_rms(const vtg_vehicle_run *r, int c)
 {
-  double s = 0;
-  for (size_t i = 0; i < r->rows; ++i) s += r->data[i * r->ncol + c] * r->data[i * r->ncol + c];
-  return r->rows ? sqrt(s / r->rows) : NAN;
+  vtg__stats st = col_stats(r, c);
+  return vtg__stats_rms(&st);
 }
 
 static double col_max(const vtg_vehicle_run *r, int c)
 {
-  double m = -INFINITY;
-  for (size_t i = 0; i < r->rows; ++i)
-    if (r->data[i * r->ncol + c] > m) m = r->data[i * r->ncol + c];
-  return r->rows ? m : NAN;
+  vtg__stats st = col_stats(r, c);
+  return r->rows ? st.max : NAN;
 }
 
 /* share of the recorded samples at which column c equals `level` (the mesh contact state is 1, 0 or -1) */
