@@ -8,6 +8,7 @@
 #include <string.h>
 #include "core/atomic_file.h"
 #include "core/internal.h"
+#include "wheelset/modes_io.h"
 #include "wheelset/wheelset_impl.h"
 
 #define LINE_MAX_LEN 65536
@@ -100,22 +101,43 @@ static int read_matrix(reader *r, size_t rows, size_t cols, double *dst, const c
   return VTG_OK;
 }
 
-static int parse(reader *r, size_t nkeep, int rigid, vtg_wheelset **out)
+/* What the file holds, before it becomes a wheelset (modal coordinates still scaled by the file's modal mass). */
+typedef struct {
+  double mass, I[3], pos[VTG_WHEELSET_NPOINTS][3];
+  size_t nf;                         /* modes in the file */
+  double *fr, *mm, *sh;              /* nf: frequency, modal mass; [mode][point][6] shapes */
+  char (*types)[VTG__WS_TYPE_MAX];   /* nf */
+  double *Gf, *Kf, *cfile;           /* optional sections, NULL when absent */
+} parsed;
+
+static void parsed_free(parsed *d)
+{
+  vtg__free(d->fr);
+  vtg__free(d->mm);
+  vtg__free(d->sh);
+  vtg__free(d->types);
+  vtg__free(d->Gf);
+  vtg__free(d->Kf);
+  vtg__free(d->cfile);
+}
+
+/* header, mass, inertia and the five interface points */
+static int parse_header(reader *r, parsed *d)
 {
   vtg_context *ctx = r->ctx;
   int rc;
-  double mass, I[3], pos[VTG_WHEELSET_NPOINTS][3];
   int seen[VTG_WHEELSET_NPOINTS] = {0};
   if ((rc = expect_line(r, "the header 'vtgear-wheelset-modes 1'"))) return rc;
   if (strcmp(r->tok[0], "vtgear-wheelset-modes") != 0 || r->ntok != 2 || strcmp(r->tok[1], "1") != 0)
     return vtg__fail(ctx, VTG_E_PARSE, "%s:%d: not a wheelset modes file (expected 'vtgear-wheelset-modes 1')", r->path,
                      r->line);
-  if ((rc = expect_line(r, "'mass'")) || (rc = keyword(r, "mass", 2)) || (rc = num(r, 1, "mass", &mass))) return rc;
-  if (!(mass > 0)) return vtg__fail(ctx, VTG_E_RANGE, "%s:%d: mass must be > 0 (got %g)", r->path, r->line, mass);
+  if ((rc = expect_line(r, "'mass'")) || (rc = keyword(r, "mass", 2)) || (rc = num(r, 1, "mass", &d->mass))) return rc;
+  if (!(d->mass > 0)) return vtg__fail(ctx, VTG_E_RANGE, "%s:%d: mass must be > 0 (got %g)", r->path, r->line, d->mass);
   if ((rc = expect_line(r, "'inertia'")) || (rc = keyword(r, "inertia", 4))) return rc;
   for (int i = 0; i < 3; ++i) {
-    if ((rc = num(r, 1 + i, "inertia", &I[i]))) return rc;
-    if (!(I[i] > 0)) return vtg__fail(ctx, VTG_E_RANGE, "%s:%d: inertia %d must be > 0 (got %g)", r->path, r->line, i + 1, I[i]);
+    if ((rc = num(r, 1 + i, "inertia", &d->I[i]))) return rc;
+    if (!(d->I[i] > 0))
+      return vtg__fail(ctx, VTG_E_RANGE, "%s:%d: inertia %d must be > 0 (got %g)", r->path, r->line, i + 1, d->I[i]);
   }
   for (int k = 0; k < VTG_WHEELSET_NPOINTS; ++k) {
     if ((rc = expect_line(r, "'point'")) || (rc = keyword(r, "point", 5))) return rc;
@@ -125,104 +147,119 @@ static int parse(reader *r, size_t nkeep, int rigid, vtg_wheelset **out)
                        r->tok[1]);
     seen[p] = 1;
     for (int c = 0; c < 3; ++c)
-      if ((rc = num(r, 2 + c, "point coordinate", &pos[p][c]))) return rc;
+      if ((rc = num(r, 2 + c, "point coordinate", &d->pos[p][c]))) return rc;
   }
+  return VTG_OK;
+}
+
+/* the line 'mode k f m type' and the five 'shape' lines of mode k (0-based) */
+static int parse_mode(reader *r, parsed *d, size_t k)
+{
+  vtg_context *ctx = r->ctx;
+  int rc;
+  double idx;
+  if ((rc = expect_line(r, "'mode'")) || (rc = keyword(r, "mode", 5)) || (rc = num(r, 1, "mode number", &idx))) return rc;
+  if (idx != (double)(k + 1))
+    return vtg__fail(ctx, VTG_E_PARSE, "%s:%d: expected mode %zu, found %s", r->path, r->line, k + 1, r->tok[1]);
+  double *fr = d->fr, *mm = d->mm;
+  if ((rc = num(r, 2, "frequency", &fr[k])) || (rc = num(r, 3, "modal mass", &mm[k]))) return rc;
+  if (!(fr[k] > 0) || !(mm[k] > 0))
+    return vtg__fail(ctx, VTG_E_RANGE, "%s:%d: mode %zu needs frequency > 0 and modal mass > 0 (got %g Hz, %g)", r->path,
+                     r->line, k + 1, fr[k], mm[k]);
+  if (k > 0 && fr[k] < fr[k - 1] * (1 - 1e-9)) /* pairs may differ in the last digits */
+    return vtg__fail(ctx, VTG_E_RANGE, "%s:%d: mode %zu frequency %g Hz below the previous mode's %g Hz", r->path, r->line,
+                     k + 1, fr[k], fr[k - 1]);
+  snprintf(d->types[k], sizeof d->types[k], "%s", r->tok[4]);
+  int got[VTG_WHEELSET_NPOINTS] = {0};
+  for (int s = 0; s < VTG_WHEELSET_NPOINTS; ++s) {
+    if ((rc = expect_line(r, "'shape'")) || (rc = keyword(r, "shape", 8))) return rc;
+    int p = point_index(r->tok[1]);
+    if (p < 0 || got[p])
+      return vtg__fail(ctx, VTG_E_PARSE, "%s:%d: %s point name '%s' in the shapes of mode %zu", r->path, r->line,
+                       p < 0 ? "unknown" : "repeated", r->tok[1], k + 1);
+    got[p] = 1;
+    for (int c = 0; c < 6; ++c)
+      if ((rc = num(r, 2 + c, "shape component", &d->sh[(k * VTG_WHEELSET_NPOINTS + (size_t)p) * 6 + (size_t)c])))
+        return rc;
+  }
+  return VTG_OK;
+}
+
+/* 'modes N' and the N modes */
+static int parse_modes(reader *r, parsed *d)
+{
+  vtg_context *ctx = r->ctx;
+  int rc;
   double dn;
   if ((rc = expect_line(r, "'modes'")) || (rc = keyword(r, "modes", 2)) || (rc = num(r, 1, "mode count", &dn))) return rc;
   if (!(dn >= 0 && dn == floor(dn) && dn <= 10000))
     return vtg__fail(ctx, VTG_E_RANGE, "%s:%d: mode count must be an integer 0..10000 (got %g)", r->path, r->line, dn);
-  size_t nf = (size_t)dn, nm = rigid ? 0 : (nkeep < nf ? nkeep : nf);
-  double *fr = vtg__calloc(ctx, nf ? nf : 1, sizeof(double)), *mm = vtg__calloc(ctx, nf ? nf : 1, sizeof(double));
-  double *sh = vtg__calloc(ctx, (nf ? nf : 1) * VTG_WHEELSET_NPOINTS * 6, sizeof(double));
-  char (*types)[VTG__WS_TYPE_MAX] = vtg__calloc(ctx, nf ? nf : 1, sizeof *types);
-  double *Gf = NULL, *Kf = NULL, *cfile = NULL;
-  vtg_wheelset *ws = NULL;
-  if (!fr || !mm || !sh || !types) {
-    rc = VTG_E_NOMEM;
-    goto done;
-  }
-  for (size_t k = 0; k < nf; ++k) {
-    double idx;
-    if ((rc = expect_line(r, "'mode'")) || (rc = keyword(r, "mode", 5)) || (rc = num(r, 1, "mode number", &idx))) goto done;
-    if (idx != (double)(k + 1)) {
-      rc = vtg__fail(ctx, VTG_E_PARSE, "%s:%d: expected mode %zu, found %s", r->path, r->line, k + 1, r->tok[1]);
-      goto done;
-    }
-    if ((rc = num(r, 2, "frequency", &fr[k])) || (rc = num(r, 3, "modal mass", &mm[k]))) goto done;
-    if (!(fr[k] > 0) || !(mm[k] > 0)) {
-      rc = vtg__fail(ctx, VTG_E_RANGE, "%s:%d: mode %zu needs frequency > 0 and modal mass > 0 (got %g Hz, %g)", r->path,
-                     r->line, k + 1, fr[k], mm[k]);
-      goto done;
-    }
-    if (k > 0 && fr[k] < fr[k - 1] * (1 - 1e-9)) { /* pairs may differ in the last digits */
-      rc = vtg__fail(ctx, VTG_E_RANGE, "%s:%d: mode %zu frequency %g Hz below the previous mode's %g Hz", r->path, r->line,
-                     k + 1, fr[k], fr[k - 1]);
-      goto done;
-    }
-    snprintf(types[k], sizeof types[k], "%s", r->tok[4]);
-    int got[VTG_WHEELSET_NPOINTS] = {0};
-    for (int s = 0; s < VTG_WHEELSET_NPOINTS; ++s) {
-      if ((rc = expect_line(r, "'shape'")) || (rc = keyword(r, "shape", 8))) goto done;
-      int p = point_index(r->tok[1]);
-      if (p < 0 || got[p]) {
-        rc = vtg__fail(ctx, VTG_E_PARSE, "%s:%d: %s point name '%s' in the shapes of mode %zu", r->path, r->line,
-                       p < 0 ? "unknown" : "repeated", r->tok[1], k + 1);
-        goto done;
-      }
-      got[p] = 1;
-      for (int c = 0; c < 6; ++c)
-        if ((rc = num(r, 2 + c, "shape component", &sh[(k * VTG_WHEELSET_NPOINTS + (size_t)p) * 6 + (size_t)c]))) goto done;
-    }
-  }
-  /* as for the built-in model, a pair (same frequency and type) is never split: keep its second mode too */
-  while (nm > 0 && nm < nf && fabs(fr[nm] - fr[nm - 1]) <= 1e-6 * fr[nm - 1] && strcmp(types[nm], types[nm - 1]) == 0)
-    ++nm;
-  size_t nfull = 6 + nf;
+  const size_t nf = (size_t)dn, n1 = nf ? nf : 1;
+  d->nf = nf;
+  d->fr = vtg__calloc(ctx, n1, sizeof(double));
+  d->mm = vtg__calloc(ctx, n1, sizeof(double));
+  d->sh = vtg__calloc(ctx, n1 * VTG_WHEELSET_NPOINTS * 6, sizeof(double));
+  d->types = vtg__calloc(ctx, n1, sizeof *d->types);
+  if (!d->fr || !d->mm || !d->sh || !d->types) return VTG_E_NOMEM;
+  for (size_t k = 0; k < nf; ++k)
+    if ((rc = parse_mode(r, d, k))) return rc;
+  return VTG_OK;
+}
+
+/* One optional section 'name size' of rows x cols numbers into a new array *dst (given once, size = expect);
+ * the error reads "<name> <size_rule> <expect><tail>". */
+static int parse_section(reader *r, const char *name, const char *size_what, const char *size_rule, size_t expect,
+                         const char *tail, size_t rows, size_t cols, double **dst)
+{
+  double d;
+  int rc;
+  if ((rc = keyword(r, name, 2)) || (rc = num(r, 1, size_what, &d))) return rc;
+  if (d != (double)expect || *dst)
+    return vtg__fail(r->ctx, VTG_E_PARSE, "%s:%d: %s %s %zu%s", r->path, r->line, name, size_rule, expect, tail);
+  if (!(*dst = vtg__calloc(r->ctx, rows * cols ? rows * cols : 1, sizeof(double)))) return VTG_E_NOMEM;
+  return read_matrix(r, rows, cols, *dst, name);
+}
+
+/* the optional sections up to 'end' */
+static int parse_sections(reader *r, parsed *d)
+{
+  const size_t nf = d->nf, nfull = 6 + nf;
   for (;;) {
-    rc = expect_line(r, "'end'");
-    if (rc) goto done;
-    if (strcmp(r->tok[0], "end") == 0) break;
-    double d;
-    if (strcmp(r->tok[0], "gyroscopic") == 0) {
-      if ((rc = keyword(r, "gyroscopic", 2)) || (rc = num(r, 1, "gyroscopic size", &d))) goto done;
-      if (d != (double)nfull || Gf) {
-        rc = vtg__fail(ctx, VTG_E_PARSE, "%s:%d: gyroscopic size must be 6 + modes = %zu (given once)", r->path, r->line, nfull);
-        goto done;
-      }
-      if (!(Gf = vtg__calloc(ctx, nfull * nfull, sizeof(double)))) { rc = VTG_E_NOMEM; goto done; }
-      if ((rc = read_matrix(r, nfull, nfull, Gf, "gyroscopic"))) goto done;
-    } else if (strcmp(r->tok[0], "centrifugal_stiffness") == 0) {
-      if ((rc = keyword(r, "centrifugal_stiffness", 2)) || (rc = num(r, 1, "matrix size", &d))) goto done;
-      if (d != (double)nf || Kf) {
-        rc = vtg__fail(ctx, VTG_E_PARSE, "%s:%d: centrifugal_stiffness size must equal the mode count %zu", r->path, r->line, nf);
-        goto done;
-      }
-      if (!(Kf = vtg__calloc(ctx, nf ? nf * nf : 1, sizeof(double)))) { rc = VTG_E_NOMEM; goto done; }
-      if ((rc = read_matrix(r, nf, nf, Kf, "centrifugal_stiffness"))) goto done;
-    } else if (strcmp(r->tok[0], "centrifugal_force") == 0) {
-      if ((rc = keyword(r, "centrifugal_force", 2)) || (rc = num(r, 1, "vector size", &d))) goto done;
-      if (d != (double)nf || cfile) {
-        rc = vtg__fail(ctx, VTG_E_PARSE, "%s:%d: centrifugal_force size must equal the mode count %zu", r->path, r->line, nf);
-        goto done;
-      }
-      if (!(cfile = vtg__calloc(ctx, nf ? nf : 1, sizeof(double)))) { rc = VTG_E_NOMEM; goto done; }
-      if ((rc = read_matrix(r, 1, nf, cfile, "centrifugal_force"))) goto done;
-    } else {
-      rc = vtg__fail(ctx, VTG_E_PARSE, "%s:%d: unknown section '%s' (gyroscopic, centrifugal_stiffness, centrifugal_force, end)",
-                     r->path, r->line, r->tok[0]);
-      goto done;
-    }
+    int rc = expect_line(r, "'end'");
+    if (rc) return rc;
+    const char *s = r->tok[0];
+    if (strcmp(s, "end") == 0) return VTG_OK;
+    if (strcmp(s, "gyroscopic") == 0)
+      rc = parse_section(r, s, "gyroscopic size", "size must be 6 + modes =", nfull, " (given once)", nfull, nfull, &d->Gf);
+    else if (strcmp(s, "centrifugal_stiffness") == 0)
+      rc = parse_section(r, s, "matrix size", "size must equal the mode count", nf, "", nf, nf, &d->Kf);
+    else if (strcmp(s, "centrifugal_force") == 0)
+      rc = parse_section(r, s, "vector size", "size must equal the mode count", nf, "", 1, nf, &d->cfile);
+    else
+      rc = vtg__fail(r->ctx, VTG_E_PARSE,
+                     "%s:%d: unknown section '%s' (gyroscopic, centrifugal_stiffness, centrifugal_force, end)", r->path,
+                     r->line, s);
+    if (rc) return rc;
   }
-  if ((rc = vtg__ws_alloc(ctx, nm, Kf != NULL, cfile != NULL, &ws))) goto done;
+}
+
+/* The wheelset of the parsed file with its first nm modes, coordinates scaled to unit modal mass:
+ * q_file = q_unit / s, s = sqrt(modal mass). */
+static int build(vtg_context *ctx, const parsed *d, size_t nm, int rigid, vtg_wheelset **out)
+{
+  vtg_wheelset *ws = NULL;
+  int rc = vtg__ws_alloc(ctx, nm, d->Kf != NULL, d->cfile != NULL, &ws);
+  if (rc) return rc;
+  const double *mm = d->mm;
+  const size_t nf = d->nf, nfull = 6 + nf;
   ws->rigid = rigid;
-  ws->mass_model[0] = mass;
-  for (int i = 0; i < 3; ++i) ws->mass_model[1 + i] = I[i];
+  ws->mass_model[0] = d->mass;
+  for (int i = 0; i < 3; ++i) ws->mass_model[1 + i] = d->I[i];
   ws->mass_model[4] = NAN;
-  memcpy(ws->pos, pos, sizeof pos);
+  memcpy(ws->pos, d->pos, sizeof d->pos);
   size_t n = ws->n;
-  /* scale of each coordinate: q_file = q_unit / s, s = sqrt(modal mass) */
   for (int p = 0; p < VTG_WHEELSET_NPOINTS; ++p) {
-    const double *r0 = pos[p];
+    const double *r0 = d->pos[p];
     for (int j = 0; j < 6; ++j) {
       /* rigid columns: translations, rotations about the centre of mass (omega x r) */
       double u[3] = {0, 0, 0}, th[3] = {0, 0, 0};
@@ -240,35 +277,42 @@ static int parse(reader *r, size_t nkeep, int rigid, vtg_wheelset **out)
     }
     for (size_t k = 0; k < nm; ++k)
       for (int c = 0; c < 6; ++c)
-        VTG__WS_P(ws, p, c, 6 + k) = sh[(k * VTG_WHEELSET_NPOINTS + (size_t)p) * 6 + (size_t)c] / sqrt(mm[k]);
+        VTG__WS_P(ws, p, c, 6 + k) = d->sh[(k * VTG_WHEELSET_NPOINTS + (size_t)p) * 6 + (size_t)c] / sqrt(mm[k]);
   }
   for (size_t k = 0; k < nm; ++k) {
-    ws->freq[k] = fr[k];
-    snprintf(ws->type[k], sizeof ws->type[k], "%s", types[k]);
-    snprintf(ws->desc[k], sizeof ws->desc[k], "imported mode %zu (%s)", k + 1, types[k]);
+    ws->freq[k] = d->fr[k];
+    snprintf(ws->type[k], sizeof ws->type[k], "%s", d->types[k]);
+    snprintf(ws->desc[k], sizeof ws->desc[k], "imported mode %zu (%s)", k + 1, d->types[k]);
   }
-  if (Gf)
+  if (d->Gf)
     for (size_t a = 0; a < n; ++a)
       for (size_t b = 0; b < n; ++b) {
         double sa = a < 6 ? 1 : sqrt(mm[a - 6]), sb = b < 6 ? 1 : sqrt(mm[b - 6]);
-        ws->G[a * n + b] = Gf[a * nfull + b] / (sa * sb);
+        ws->G[a * n + b] = d->Gf[a * nfull + b] / (sa * sb);
       }
-  if (Kf)
+  if (d->Kf)
     for (size_t a = 0; a < nm; ++a)
-      for (size_t b = 0; b < nm; ++b) ws->Kc[a * nm + b] = Kf[a * nf + b] / sqrt(mm[a] * mm[b]);
-  if (cfile)
-    for (size_t a = 0; a < nm; ++a) ws->cf[a] = cfile[a] / sqrt(mm[a]);
+      for (size_t b = 0; b < nm; ++b) ws->Kc[a * nm + b] = d->Kf[a * nf + b] / sqrt(mm[a] * mm[b]);
+  if (d->cfile)
+    for (size_t a = 0; a < nm; ++a) ws->cf[a] = d->cfile[a] / sqrt(mm[a]);
   *out = ws;
-  ws = NULL;
-done:
-  vtg__free(fr);
-  vtg__free(mm);
-  vtg__free(sh);
-  vtg__free(types);
-  vtg__free(Gf);
-  vtg__free(Kf);
-  vtg__free(cfile);
-  vtg_wheelset_destroy(ws);
+  return VTG_OK;
+}
+
+static int parse(reader *r, size_t nkeep, int rigid, vtg_wheelset **out)
+{
+  parsed d;
+  memset(&d, 0, sizeof d);
+  int rc = parse_header(r, &d);
+  if (!rc) rc = parse_modes(r, &d);
+  size_t nm = rigid ? 0 : (nkeep < d.nf ? nkeep : d.nf);
+  /* as for the built-in model, a pair (same frequency and type) is never split: keep its second mode too */
+  while (!rc && nm > 0 && nm < d.nf && fabs(d.fr[nm] - d.fr[nm - 1]) <= 1e-6 * d.fr[nm - 1] &&
+         strcmp(d.types[nm], d.types[nm - 1]) == 0)
+    ++nm;
+  if (!rc) rc = parse_sections(r, &d);
+  if (!rc) rc = build(r->ctx, &d, nm, rigid, out);
+  parsed_free(&d);
   return rc;
 }
 

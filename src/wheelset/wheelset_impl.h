@@ -1,5 +1,5 @@
-/* Private: the wheelset object shared by wheelset.c (built-in model, runtime) and modes_io.c (file
- * import/export). Never installed. */
+/* Private: the wheelset object (wheelset_object.c), built by wheelset.c (built-in model, runtime) and by
+ * modes_io.c (file import/export); modes_io.c builds on the object only, wheelset.c on both. Never installed. */
 #ifndef VTGEAR_SRC_WHEELSET_IMPL_H
 #define VTGEAR_SRC_WHEELSET_IMPL_H
 
@@ -44,8 +44,5 @@ void vtg__ws_add_spin_forces(const vtg_wheelset *ws, const double *q, const doub
 
 /* A deep copy (same context). */
 int vtg__ws_clone(const vtg_wheelset *ws, vtg_wheelset **out);
-
-/* Read the modal file into a new wheelset (rigid: modes dropped). nkeep: modes kept (<= file's). */
-int vtg__ws_read_file(vtg_context *ctx, const char *path, size_t nkeep, int rigid, vtg_wheelset **out);
 
 #endif
