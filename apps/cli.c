@@ -137,6 +137,24 @@ int cli_common_option(cli_common *c, const char *cmd, int argc, char **argv, int
   return 0;
 }
 
+int cli_parse_options(cli_common *c, const char *cmd, int argc, char **argv, cli_option_fn fn, void *user, int flags)
+{
+  for (int i = 1; i < argc; ++i) {
+    int r = cli_common_option(c, cmd, argc, argv, &i);
+    if (r == 0 && fn) r = fn(c, cmd, argc, argv, &i, user);
+    if (r < 0) return 1;
+    if (r > 0) continue;
+    if (argv[i][0] == '-' || !(flags & CLI_CASE)) {
+      cli_usage_error(cmd, "unknown option '%s' (see --help)", argv[i]);
+      return 1;
+    }
+    if (cli_load_case(c, cmd, argv[i])) return 1;
+  }
+  if ((flags & CLI_NO_OUT) && cli_refuse_out(c, cmd)) return 1;
+  if ((flags & CLI_PARSE_STOP) && cli_parse_only) return 1; /* the fuzz harness stops after the command line */
+  return 0;
+}
+
 int cli_load_case(cli_common *c, const char *cmd, const char *path)
 {
   c->case_file = path;

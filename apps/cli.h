@@ -48,6 +48,22 @@ void cli_end(cli_common *c);
  * (already reported). */
 int cli_common_option(cli_common *c, const char *cmd, int argc, char **argv, int *i);
 
+/* A command's own options, tried by cli_parse_options after the common ones: 1 when argv[*i] is one (consumed,
+ * *i advanced past its value), 0 when it is not, -1 on an error (already reported). */
+typedef int (*cli_option_fn)(cli_common *c, const char *cmd, int argc, char **argv, int *i, void *user);
+
+enum {
+  CLI_CASE = 1,       /* a positional argument is the case file (else it is an unknown option) */
+  CLI_NO_OUT = 2,     /* the command writes no file: --out is refused after the loop */
+  CLI_PARSE_STOP = 4  /* stop (return 1) in the fuzz harness's parse-only mode, after the loop (cli_parse_only) */
+};
+
+/* The option loop every command shares: each argument is a common option (cli_common_option), else one of the
+ * command's (fn, may be NULL), else the shared tail: an unknown option is a usage error, a positional argument is
+ * the case file (CLI_CASE). Then the checks of flags. --help is handled before (cli_help_requested) and
+ * --name=value split before (main.c). Returns 0, or 1 after the error was reported. */
+int cli_parse_options(cli_common *c, const char *cmd, int argc, char **argv, cli_option_fn fn, void *user, int flags);
+
 /* Parse a value following option argv[*i] as a double; reports and returns -1 on failure. */
 int cli_double_arg(const char *cmd, int argc, char **argv, int *i, double *out);
 /* The string following option argv[*i]; reports and returns NULL when missing. */

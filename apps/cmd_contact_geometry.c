@@ -2,7 +2,7 @@
 #include <math.h>
 #include <string.h>
 #include "cli.h"
-#include "json.h"
+#include "rows.h"
 
 static void help(void)
 {
@@ -38,52 +38,84 @@ static void data_file(cli_common *c, const char *spec, char *buf, size_t size)
   }
 }
 
+typedef struct {
+  const char *wspec, *rspec;
+  double A, ymax;
+} geometry_input;
+
+static int option(cli_common *c, const char *cmd, int argc, char **argv, int *i, void *user)
+{
+  geometry_input *in = user;
+  static const char *const flag[4] = {"--wheel-radius", "--gauge", "--back-to-back", "--rail-inclination"};
+  static const char *const key[4] = {"wheelset.wheel.radius", "contact.track.gauge", "contact.wheelset.back_to_back",
+                                     "contact.track.rail_inclination"};
+  const char *o = argv[*i];
+  double v;
+  if (strcmp(o, "--wheel-profile") == 0) return (in->wspec = cli_string_arg(cmd, argc, argv, i)) ? 1 : -1;
+  if (strcmp(o, "--rail-profile") == 0) return (in->rspec = cli_string_arg(cmd, argc, argv, i)) ? 1 : -1;
+  for (int k = 0; k < 4; ++k)
+    if (strcmp(o, flag[k]) == 0) return cli_double_arg(cmd, argc, argv, i, &v) || cli_set(c, cmd, key[k], v) ? -1 : 1;
+  if (strcmp(o, "--amplitude") == 0) return cli_double_arg(cmd, argc, argv, i, &in->A) ? -1 : 1;
+  if (strcmp(o, "--y-max") != 0) return 0;
+  if (cli_double_arg(cmd, argc, argv, i, &in->ymax)) return -1;
+  if (!(in->ymax > 0 && in->ymax <= 0.05)) {
+    cli_error(cmd, "--y-max must be in (0, 0.05] m (got %g)", in->ymax);
+    return -1;
+  }
+  return 1;
+}
+
+/* DIR/contact_geometry.csv: the rigid contact with the wheelset roll solved, every 0.1 mm of lateral shift in
+ * [-Y, Y]; *rows receives the rows written. 0 or 1 (reported). */
+static int write_table(cli_common *c, const char *cmd, vtg_contact_geometry *g, double ymax, size_t *rows)
+{
+  vtg__afile fa;
+  if (cli_make_out_dir(c, cmd)) return 1;
+  FILE *f = cli_open_out(c, cmd, "contact_geometry.csv", &fa);
+  if (!f) return 1;
+  fprintf(f, "y_m,r_left_m,r_right_m,delta_r_m,angle_left_rad,angle_right_rad,roll_rad,wheel_curv_left_1pm,"
+             "wheel_curv_right_1pm,rail_curv_left_1pm,rail_curv_right_1pm,wheel_s_left_m,wheel_s_right_m\n");
+  double step = 1e-4;
+  long n = (long)floor(ymax / step + 0.5);
+  for (long k = -n; k <= n; ++k) {
+    double y = (double)k * step, o[VTG_RIGID_N];
+    if (vtg_contact_geometry_rigid(g, y, 0.0, o)) {
+      vtg_context_clear_error(c->ctx);
+      continue;
+    }
+    fprintf(f, "%.6g,%.9g,%.9g,%.9g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g\n", y, o[VTG_RIGID_R_LEFT],
+            o[VTG_RIGID_R_RIGHT], o[VTG_RIGID_R_LEFT] - o[VTG_RIGID_R_RIGHT], o[VTG_RIGID_ANGLE_LEFT],
+            o[VTG_RIGID_ANGLE_RIGHT], o[VTG_RIGID_ROLL], o[VTG_RIGID_WCURV_LEFT], o[VTG_RIGID_WCURV_RIGHT],
+            o[VTG_RIGID_RCURV_LEFT], o[VTG_RIGID_RCURV_RIGHT], o[VTG_RIGID_WHEEL_S_LEFT], o[VTG_RIGID_WHEEL_S_RIGHT]);
+    ++*rows;
+  }
+  return cli_close_out(cmd, &fa);
+}
+
+/* The table view of the rows: the profiles and figures first, then the data files and the table written. */
+static void print_table(const cli_rows *o, const char *out_dir)
+{
+  printf("%-20s %s\n%-20s %s\n%-20s %.6g\n%-20s %.6g\n", "wheel_profile", cli_rows_str(o, "wheel_profile"),
+         "rail_profile", cli_rows_str(o, "rail_profile"), "amplitude_m", cli_rows_value(o, "amplitude_m"),
+         "equivalent_conicity", cli_rows_value(o, "equivalent_conicity"));
+  if (cli_rows_find(o, "wheel_data_file")) printf("%-20s %s\n", "wheel_data_file", cli_rows_str(o, "wheel_data_file"));
+  if (cli_rows_find(o, "rail_data_file")) printf("%-20s %s\n", "rail_data_file", cli_rows_str(o, "rail_data_file"));
+  if (out_dir)
+    printf("%-20s %s/contact_geometry.csv (%zu rows)\n", "table", out_dir, (size_t)cli_rows_value(o, "table_rows"));
+}
+
 int cmd_contact_geometry(int argc, char **argv)
 {
   const char *cmd = "contact-geometry";
   cli_common c;
   if (cli_help_requested(argc, argv, help)) return 0;
   if (cli_begin(&c, cmd)) return 1;
-  const char *wspec = NULL, *rspec = NULL;
-  double A = 0.003, ymax = 0.012, v;
+  geometry_input in = {NULL, NULL, 0.003, 0.012};
   vtg_profile *w = NULL, *r = NULL;
   vtg_contact_geometry *g = NULL;
-  FILE *f = NULL;
-  vtg__afile fa;
   int status = 1;
-  for (int i = 1; i < argc; ++i) {
-    int rr = cli_common_option(&c, cmd, argc, argv, &i);
-    if (rr < 0) goto done;
-    if (rr > 0) continue;
-    const char *o = argv[i];
-    if (strcmp(o, "--wheel-profile") == 0) {
-      if (!(wspec = cli_string_arg(cmd, argc, argv, &i))) goto done;
-    } else if (strcmp(o, "--rail-profile") == 0) {
-      if (!(rspec = cli_string_arg(cmd, argc, argv, &i))) goto done;
-    } else if (strcmp(o, "--wheel-radius") == 0) {
-      if (cli_double_arg(cmd, argc, argv, &i, &v) || cli_set(&c, cmd, "wheelset.wheel.radius", v)) goto done;
-    } else if (strcmp(o, "--gauge") == 0) {
-      if (cli_double_arg(cmd, argc, argv, &i, &v) || cli_set(&c, cmd, "contact.track.gauge", v)) goto done;
-    } else if (strcmp(o, "--back-to-back") == 0) {
-      if (cli_double_arg(cmd, argc, argv, &i, &v) || cli_set(&c, cmd, "contact.wheelset.back_to_back", v)) goto done;
-    } else if (strcmp(o, "--rail-inclination") == 0) {
-      if (cli_double_arg(cmd, argc, argv, &i, &v) || cli_set(&c, cmd, "contact.track.rail_inclination", v)) goto done;
-    } else if (strcmp(o, "--amplitude") == 0) {
-      if (cli_double_arg(cmd, argc, argv, &i, &A)) goto done;
-    } else if (strcmp(o, "--y-max") == 0) {
-      if (cli_double_arg(cmd, argc, argv, &i, &ymax)) goto done;
-      if (!(ymax > 0 && ymax <= 0.05)) {
-        cli_error(cmd, "--y-max must be in (0, 0.05] m (got %g)", ymax);
-        goto done;
-      }
-    } else if (o[0] == '-') {
-      cli_usage_error(cmd, "unknown option '%s' (see --help)", o);
-      goto done;
-    } else if (cli_load_case(&c, cmd, o)) {
-      goto done;
-    }
-  }
-  if (cli_parse_only) goto done; /* the fuzz harness stops after the command line (cli.h) */
+  if (cli_parse_options(&c, cmd, argc, argv, option, &in, CLI_CASE | CLI_PARSE_STOP)) goto done;
+  const char *wspec = in.wspec, *rspec = in.rspec;
   char wbuf[1024], rbuf[1024];
   if (!wspec) {
     vtg_params_get_text(c.params, "contact.wheel.profile", wbuf, sizeof wbuf, NULL);
@@ -99,60 +131,29 @@ int cmd_contact_geometry(int argc, char **argv)
   data_file(&c, rspec, rfile, sizeof rfile);
   int rc = vtg_contact_geometry_create(c.ctx, c.params, w, r, &g);
   double tg = NAN;
-  if (!rc) rc = vtg_contact_geometry_conicity(g, A, &tg);
+  if (!rc) rc = vtg_contact_geometry_conicity(g, in.A, &tg);
   if (rc) {
     cli_fail(cmd, c.ctx, rc);
     goto done;
   }
   size_t rows = 0;
+  if (c.out_dir && write_table(&c, cmd, g, in.ymax, &rows)) goto done;
+  cli_rows o;
+  cli_rows_init(&o);
+  cli_rows_text(&o, "wheel_profile", wspec);
+  cli_rows_text(&o, "rail_profile", rspec);
+  if (wfile[0]) cli_rows_text(&o, "wheel_data_file", wfile);
+  if (rfile[0]) cli_rows_text(&o, "rail_data_file", rfile);
+  cli_rows_number(&o, "amplitude_m", "m", in.A);
+  cli_rows_number(&o, "equivalent_conicity", "", tg);
   if (c.out_dir) {
-    if (cli_make_out_dir(&c, cmd)) goto done;
-    if (!(f = cli_open_out(&c, cmd, "contact_geometry.csv", &fa))) goto done;
-    fprintf(f, "y_m,r_left_m,r_right_m,delta_r_m,angle_left_rad,angle_right_rad,roll_rad,wheel_curv_left_1pm,"
-               "wheel_curv_right_1pm,rail_curv_left_1pm,rail_curv_right_1pm,wheel_s_left_m,wheel_s_right_m\n");
-    double step = 1e-4;
-    long n = (long)floor(ymax / step + 0.5);
-    for (long k = -n; k <= n; ++k) {
-      double y = (double)k * step, o[VTG_RIGID_N];
-      if (vtg_contact_geometry_rigid(g, y, 0.0, o)) {
-        vtg_context_clear_error(c.ctx);
-        continue;
-      }
-      fprintf(f, "%.6g,%.9g,%.9g,%.9g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g\n", y, o[VTG_RIGID_R_LEFT],
-              o[VTG_RIGID_R_RIGHT], o[VTG_RIGID_R_LEFT] - o[VTG_RIGID_R_RIGHT], o[VTG_RIGID_ANGLE_LEFT],
-              o[VTG_RIGID_ANGLE_RIGHT], o[VTG_RIGID_ROLL], o[VTG_RIGID_WCURV_LEFT], o[VTG_RIGID_WCURV_RIGHT],
-              o[VTG_RIGID_RCURV_LEFT], o[VTG_RIGID_RCURV_RIGHT], o[VTG_RIGID_WHEEL_S_LEFT], o[VTG_RIGID_WHEEL_S_RIGHT]);
-      ++rows;
-    }
-    f = NULL;
-    if (cli_close_out(cmd, &fa)) goto done;
+    cli_rows_text(&o, "table", "contact_geometry.csv");
+    cli_rows_int(&o, "table_rows", (long long)rows);
   }
-  if (c.json) {
-    json_writer jw;
-    json_begin(&jw, stdout);
-    json_object_begin(&jw);
-    json_kv_string(&jw, "wheel_profile", wspec);
-    json_kv_string(&jw, "rail_profile", rspec);
-    if (wfile[0]) json_kv_string(&jw, "wheel_data_file", wfile);
-    if (rfile[0]) json_kv_string(&jw, "rail_data_file", rfile);
-    json_kv_number(&jw, "amplitude_m", A);
-    json_kv_number(&jw, "equivalent_conicity", tg);
-    if (c.out_dir) {
-      json_kv_string(&jw, "table", "contact_geometry.csv");
-      json_kv_int(&jw, "table_rows", (long long)rows);
-    }
-    json_object_end(&jw);
-    json_end(&jw);
-  } else if (!c.quiet) {
-    printf("%-20s %s\n%-20s %s\n%-20s %.6g\n%-20s %.6g\n", "wheel_profile", wspec, "rail_profile", rspec,
-           "amplitude_m", A, "equivalent_conicity", tg);
-    if (wfile[0]) printf("%-20s %s\n", "wheel_data_file", wfile);
-    if (rfile[0]) printf("%-20s %s\n", "rail_data_file", rfile);
-    if (c.out_dir) printf("%-20s %s/contact_geometry.csv (%zu rows)\n", "table", c.out_dir, rows);
-  }
+  if (c.json) cli_rows_print_json(&o);
+  else if (!c.quiet) print_table(&o, c.out_dir);
   status = 0;
 done:
-  if (f) cli_abort_out(&fa);
   vtg_contact_geometry_destroy(g);
   vtg_profile_destroy(w);
   vtg_profile_destroy(r);

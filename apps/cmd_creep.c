@@ -1,7 +1,7 @@
 /* vtgear creep: Kalker coefficients, and creep forces by the linear, SHE or FASTSIM model. */
 #include <string.h>
 #include "cli.h"
-#include "json.h"
+#include "rows.h"
 
 static void help(void)
 {
@@ -15,101 +15,107 @@ static void help(void)
          "  (traction) gives Fx > 0. Spin phi in 1/m about the normal into the wheel. Default model: she.\n");
 }
 
+typedef struct {
+  double g, nu, a, b, N, mu, G, xi, eta, phi;
+  int model, have_g, have_forces; /* have_forces bits: 1 --semi-axis-a, 2 --semi-axis-b, 4 --load */
+  const char *mname;
+} creep_input;
+
+static int model_option(const char *cmd, int argc, char **argv, int *i, creep_input *in)
+{
+  const char *s = cli_string_arg(cmd, argc, argv, i);
+  if (!s) return -1;
+  if (strcmp(s, "she") == 0) in->model = VTG_CREEP_SHE;
+  else if (strcmp(s, "fastsim") == 0) in->model = VTG_CREEP_FASTSIM;
+  else if (strcmp(s, "linear") == 0) in->model = VTG_CREEP_LINEAR;
+  else {
+    cli_error(cmd, "--model: unknown model '%s' (she, fastsim, linear)", s);
+    return -1;
+  }
+  in->mname = s;
+  return 1;
+}
+
+static int option(cli_common *c, const char *cmd, int argc, char **argv, int *i, void *user)
+{
+  (void)c;
+  creep_input *in = user;
+  const char *o = argv[*i];
+  double *dst = NULL;
+  if (strcmp(o, "--ab") == 0) dst = &in->g, in->have_g = 1;
+  else if (strcmp(o, "--poisson") == 0) dst = &in->nu;
+  else if (strcmp(o, "--semi-axis-a") == 0) dst = &in->a, in->have_forces |= 1;
+  else if (strcmp(o, "--semi-axis-b") == 0) dst = &in->b, in->have_forces |= 2;
+  else if (strcmp(o, "--load") == 0) dst = &in->N, in->have_forces |= 4;
+  else if (strcmp(o, "--friction") == 0) dst = &in->mu;
+  else if (strcmp(o, "--shear-modulus") == 0) dst = &in->G;
+  else if (strcmp(o, "--xi") == 0) dst = &in->xi;
+  else if (strcmp(o, "--eta") == 0) dst = &in->eta;
+  else if (strcmp(o, "--phi") == 0) dst = &in->phi;
+  else if (strcmp(o, "--model") == 0) return model_option(cmd, argc, argv, i, in);
+  else return 0;
+  return cli_double_arg(cmd, argc, argv, i, dst) ? -1 : 1;
+}
+
+/* The semi-axes and load complete and in range; a/b from them unless --ab is given. 0 or -1 (reported). */
+static int check_forces(const char *cmd, creep_input *in)
+{
+  if (in->have_forces != 7) {
+    cli_usage_error(cmd, "creep forces need --semi-axis-a, --semi-axis-b and --load (see --help)");
+    return -1;
+  }
+  if (!(in->a > 0) || !(in->b > 0) || !(in->N >= 0)) {
+    cli_error(cmd, "out of range: --semi-axis-a %g and --semi-axis-b %g must be > 0 m, --load %g must be >= 0 N", in->a,
+              in->b, in->N);
+    return -1;
+  }
+  if (!in->have_g) in->g = in->a / in->b;
+  return 0;
+}
+
 int cmd_creep(int argc, char **argv)
 {
+  static const char *cmd = "creep";
   cli_common c;
   if (cli_help_requested(argc, argv, help)) return 0;
-  if (cli_begin(&c, "creep")) return 1;
-  double g = -1, nu, a = -1, b = -1, N = -1, mu, G, xi = 0, eta = 0, phi = 0;
-  vtg_params_get(c.params, "contact.material.poisson", &nu);
-  vtg_params_get(c.params, "contact.creep.friction", &mu);
+  if (cli_begin(&c, cmd)) return 1;
+  creep_input in = {.g = -1, .a = -1, .b = -1, .N = -1, .model = VTG_CREEP_SHE, .mname = "she"};
+  vtg_params_get(c.params, "contact.material.poisson", &in.nu);
+  vtg_params_get(c.params, "contact.creep.friction", &in.mu);
   double E;
   vtg_params_get(c.params, "contact.material.young", &E);
-  G = E / (2.0 * (1.0 + nu));
-  int model = VTG_CREEP_SHE, have_g = 0, have_forces = 0;
-  const char *mname = "she";
-  for (int i = 1; i < argc; ++i) {
-    int r = cli_common_option(&c, "creep", argc, argv, &i);
-    if (r < 0) goto fail;
-    if (r > 0) continue;
-    const char *o = argv[i];
-    double *dst = NULL;
-    if (strcmp(o, "--ab") == 0) dst = &g, have_g = 1;
-    else if (strcmp(o, "--poisson") == 0) dst = &nu;
-    else if (strcmp(o, "--semi-axis-a") == 0) dst = &a, have_forces |= 1;
-    else if (strcmp(o, "--semi-axis-b") == 0) dst = &b, have_forces |= 2;
-    else if (strcmp(o, "--load") == 0) dst = &N, have_forces |= 4;
-    else if (strcmp(o, "--friction") == 0) dst = &mu;
-    else if (strcmp(o, "--shear-modulus") == 0) dst = &G;
-    else if (strcmp(o, "--xi") == 0) dst = &xi;
-    else if (strcmp(o, "--eta") == 0) dst = &eta;
-    else if (strcmp(o, "--phi") == 0) dst = &phi;
-    else if (strcmp(o, "--model") == 0) {
-      const char *s = cli_string_arg("creep", argc, argv, &i);
-      if (!s) goto fail;
-      if (strcmp(s, "she") == 0) model = VTG_CREEP_SHE;
-      else if (strcmp(s, "fastsim") == 0) model = VTG_CREEP_FASTSIM;
-      else if (strcmp(s, "linear") == 0) model = VTG_CREEP_LINEAR;
-      else {
-        cli_error("creep", "--model: unknown model '%s' (she, fastsim, linear)", s);
-        goto fail;
-      }
-      mname = s;
-      continue;
-    } else {
-      cli_usage_error("creep", "unknown option '%s' (see --help)", o);
-      goto fail;
-    }
-    if (cli_double_arg("creep", argc, argv, &i, dst)) goto fail;
-  }
-  if (cli_refuse_out(&c, "creep")) goto fail;
-  if (have_forces) {
-    if (have_forces != 7) {
-      cli_usage_error("creep", "creep forces need --semi-axis-a, --semi-axis-b and --load (see --help)");
-      goto fail;
-    }
-    if (!(a > 0) || !(b > 0) || !(N >= 0)) {
-      cli_error("creep", "out of range: --semi-axis-a %g and --semi-axis-b %g must be > 0 m, --load %g must be >= 0 N", a,
-                b, N);
-      goto fail;
-    }
-    if (!have_g) g = a / b;
-  }
-  if (!have_g && !have_forces) {
-    cli_usage_error("creep", "give --ab, or the semi-axes, load and creepages (see --help)");
+  in.G = E / (2.0 * (1.0 + in.nu));
+  if (cli_parse_options(&c, cmd, argc, argv, option, &in, CLI_NO_OUT)) goto fail;
+  if (in.have_forces && check_forces(cmd, &in)) goto fail;
+  if (!in.have_g && !in.have_forces) {
+    cli_usage_error(cmd, "give --ab, or the semi-axes, load and creepages (see --help)");
     goto fail;
   }
   double C[4], F[3] = {0, 0, 0};
-  int rc = vtg_kalker_coefficients(c.ctx, g, nu, C);
-  if (!rc && have_forces) rc = vtg_creep_forces(c.ctx, model, a, b, N, mu, G, nu, xi, eta, phi, F);
+  int rc = vtg_kalker_coefficients(c.ctx, in.g, in.nu, C);
+  if (!rc && in.have_forces)
+    rc = vtg_creep_forces(c.ctx, in.model, in.a, in.b, in.N, in.mu, in.G, in.nu, in.xi, in.eta, in.phi, F);
   if (rc) {
-    cli_fail("creep", c.ctx, rc);
+    cli_fail(cmd, c.ctx, rc);
     goto fail;
   }
   for (int k = 0; k < 3; ++k) F[k] += 0.0; /* no "-0" in the output */
-  if (c.json) {
-    json_writer w;
-    json_begin(&w, stdout);
-    json_object_begin(&w);
-    json_kv_number(&w, "ab", g);
-    json_kv_number(&w, "poisson", nu);
-    json_kv_number(&w, "C11", C[0]);
-    json_kv_number(&w, "C22", C[1]);
-    json_kv_number(&w, "C23", C[2]);
-    json_kv_number(&w, "C33", C[3]);
-    if (have_forces) {
-      json_kv_string(&w, "model", mname);
-      json_kv_number(&w, "Fx_N", F[0]);
-      json_kv_number(&w, "Fy_N", F[1]);
-      json_kv_number(&w, "Mz_N_m", F[2]);
-    }
-    json_object_end(&w);
-    json_end(&w);
-  } else if (!c.quiet) {
-    printf("%-8s %.6g\n%-8s %.6g\n%-8s %.6g\n%-8s %.6g\n%-8s %.6g\n%-8s %.6g\n", "ab", g, "poisson", nu, "C11", C[0],
-           "C22", C[1], "C23", C[2], "C33", C[3]);
-    if (have_forces) printf("%-8s %s\n%-8s %.6g\n%-8s %.6g\n%-8s %.6g\n", "model", mname, "Fx_N", F[0], "Fy_N", F[1], "Mz_N_m", F[2]);
+  cli_rows rows;
+  cli_rows_init(&rows);
+  cli_rows_number(&rows, "ab", "", in.g);
+  cli_rows_number(&rows, "poisson", "", in.nu);
+  cli_rows_number(&rows, "C11", "", C[0]);
+  cli_rows_number(&rows, "C22", "", C[1]);
+  cli_rows_number(&rows, "C23", "", C[2]);
+  cli_rows_number(&rows, "C33", "", C[3]);
+  if (in.have_forces) {
+    cli_rows_text(&rows, "model", in.mname);
+    cli_rows_number(&rows, "Fx_N", "N", F[0]);
+    cli_rows_number(&rows, "Fy_N", "N", F[1]);
+    cli_rows_number(&rows, "Mz_N_m", "N m", F[2]);
   }
+  if (c.json) cli_rows_print_json(&rows);
+  else if (!c.quiet) cli_rows_print_table(&rows, 8, "%.6g");
   cli_end(&c);
   return 0;
 fail:

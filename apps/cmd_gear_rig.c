@@ -3,7 +3,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
-#include "json.h"
+#include "core/numerics.h"
+#include "rows.h"
 #include "run_output.h"
 
 #define PI 3.14159265358979323846
@@ -55,206 +56,253 @@ static double peak_near(const double *x, size_t stride, size_t n, double fs, dou
   return best;
 }
 
-static void stats(const double *d, size_t col, size_t rows, double *mean, double *rms, double *ac, double *mx, double *mn)
+/* One channel's statistics over the recorded rows (the library's column statistics, src/core/numerics.h). */
+typedef struct {
+  double mean, rms, ac, max, min; /* ac: RMS about the mean */
+} channel_stats;
+
+static channel_stats stats(const double *d, size_t col, size_t rows)
 {
-  double s = 0, s2 = 0, hi = -INFINITY, lo = INFINITY;
-  for (size_t i = 0; i < rows; ++i) {
-    double v = d[i * VTG_GEAR_RIG_NCHAN + col];
-    s += v;
-    s2 += v * v;
-    if (v > hi) hi = v;
-    if (v < lo) lo = v;
+  vtg__stats st;
+  vtg__stats_strided(d + col, rows, VTG_GEAR_RIG_NCHAN, &st);
+  channel_stats c;
+  c.mean = vtg__stats_mean(&st);
+  c.rms = vtg__stats_rms(&st);
+  double var = vtg__stats_mean_square(&st) - c.mean * c.mean;
+  c.ac = var > 0 ? sqrt(var) : 0;
+  c.max = st.max;
+  c.min = st.min;
+  return c;
+}
+
+static int option(cli_common *c, const char *cmd, int argc, char **argv, int *i, void *user)
+{
+  (void)user;
+  static const struct {
+    const char *flag, *key;
+  } opt[] = {{"--speed-kmh", "gear.rig.speed"}, /* km/h to m/s */
+             {"--pinion-eccentricity", "gear.pinion.eccentricity"},
+             {"--gear-eccentricity", "gear.wheel.eccentricity"},
+             {"--duration", "gear.rig.duration"}};
+  for (size_t k = 0; k < sizeof opt / sizeof opt[0]; ++k)
+    if (strcmp(argv[*i], opt[k].flag) == 0) {
+      double v;
+      if (cli_double_arg(cmd, argc, argv, i, &v)) return -1;
+      return cli_set(c, cmd, opt[k].key, k == 0 ? v / 3.6 : v) ? -1 : 1;
+    }
+  return 0;
+}
+
+/* Build and run the rig; *data (rows x VTG_GEAR_RIG_NCHAN) is the caller's to free. 0 or 1 (reported). */
+static int run_rig(cli_common *c, const char *cmd, vtg_gear_rig **rig, double **data, size_t *rows)
+{
+  int rc = vtg_gear_rig_create(c->ctx, c->params, rig);
+  if (rc) return cli_fail(cmd, c->ctx, rc);
+  *rows = 0;
+  vtg_gear_rig_rows(*rig, rows);
+  *data = malloc(*rows * VTG_GEAR_RIG_NCHAN * sizeof **data);
+  if (!*data) return cli_error(cmd, "out of memory for %zu rows", *rows);
+  if ((rc = vtg_gear_rig_run(*rig, *data, *rows * VTG_GEAR_RIG_NCHAN))) return cli_fail(cmd, c->ctx, rc);
+  return 0;
+}
+
+/* DIR/channels.csv in the one layout of docs/outputs.md: t counted from the end of the settling, gear.rig.settle */
+static int write_channels(cli_common *c, const char *cmd, const double *data, size_t rows)
+{
+  if (cli_make_out_dir(c, cmd)) return 1;
+  const char *names[VTG_GEAR_RIG_NCHAN], *units[VTG_GEAR_RIG_NCHAN];
+  for (size_t j = 0; j < VTG_GEAR_RIG_NCHAN; ++j) {
+    names[j] = vtg_gear_rig_channel_name(j);
+    units[j] = vtg_gear_rig_channel_unit(j);
   }
-  *mean = s / rows;
-  *rms = sqrt(s2 / rows);
-  double var = s2 / rows - (*mean) * (*mean);
-  *ac = var > 0 ? sqrt(var) : 0;
-  *mx = hi;
-  *mn = lo;
+  double settle = 0, rate = 1;
+  vtg_params_get(c->params, "gear.rig.settle", &settle);
+  vtg_params_get(c->params, "gear.rig.sample_rate", &rate);
+  char path[4096];
+  snprintf(path, sizeof path, "%s/channels.csv", c->out_dir);
+  const double t0 = rows ? data[VTG_GEAR_RIG_TIME] - settle : 0.0;
+  const double last = rows ? data[(rows - 1) * VTG_GEAR_RIG_NCHAN + VTG_GEAR_RIG_TIME] - settle : 0.0;
+  const double interval = rows > 1 ? (last - t0) / (double)(rows - 1) : 1.0 / rate;
+  return output_channels(cmd, path, VTG_FORMAT_CSV, c->params, rows, VTG_GEAR_RIG_NCHAN, data, names, units, t0,
+                         interval, 0, NULL, NULL);
+}
+
+/* The DMF amplitude spectrum (signal subsystem: Hann window, coherent gain corrected) and its 12 largest lines. */
+typedef struct {
+  size_t n, peaks[12], npk;
+  double *f, *a;
+  int status; /* 0, or the status of vtg_signal_amplitude_spectrum (no spectrum) */
+} dmf_spectrum;
+
+static int spectrum(cli_common *c, const char *cmd, const double *data, size_t rows, double fs, double mean,
+                    dmf_spectrum *sp)
+{
+  sp->n = vtg_signal_spectrum_size(rows);
+  sp->npk = 0;
+  double *col = malloc(rows * sizeof *col);
+  sp->f = malloc(sp->n * sizeof *sp->f);
+  sp->a = malloc(sp->n * sizeof *sp->a);
+  if (!col || !sp->f || !sp->a) {
+    free(col);
+    return cli_error(cmd, "out of memory for the spectrum");
+  }
+  for (size_t i = 0; i < rows; ++i) col[i] = data[i * VTG_GEAR_RIG_NCHAN + VTG_GEAR_RIG_DMF] - mean; /* mean removed */
+  sp->status = rows >= 2 ? vtg_signal_amplitude_spectrum(c->ctx, col, rows, fs, VTG_WINDOW_HANN, sp->f, sp->a)
+                         : VTG_E_DIM;
+  free(col);
+  if (!sp->status) vtg_signal_find_peaks(c->ctx, sp->a, sp->n, 0.0, 12, sp->peaks, &sp->npk);
+  if (sp->status || !c->out_dir) return 0;
+  vtg__afile fa;
+  FILE *f = cli_open_out(c, cmd, "dmf_spectrum.csv", &fa);
+  if (f) {
+    fprintf(f, "frequency_Hz,dmf_amplitude_N\n");
+    for (size_t k = 1; k < sp->n; ++k) fprintf(f, "%.6g,%.6g\n", sp->f[k], sp->a[k]);
+  }
+  return !f || cli_close_out(cmd, &fa) ? 1 : 0;
+}
+
+static void peaks_json(json_writer *w, const void *user)
+{
+  const dmf_spectrum *sp = user;
+  json_array_begin(w);
+  for (size_t k = 0; k < sp->npk && !sp->status; ++k) {
+    json_object_begin(w);
+    json_kv_number(w, "frequency_Hz", sp->f[sp->peaks[k]]);
+    json_kv_number(w, "amplitude_N", sp->a[sp->peaks[k]]);
+    json_object_end(w);
+  }
+  json_array_end(w);
+}
+
+/* Operating point and rig figures (rows of the table and the JSON). */
+static void operating_rows(cli_rows *o, const vtg_params *params, const vtg_gear_rig *rig, double fs, size_t rows)
+{
+  static const struct {
+    const char *name, *unit, *figure;
+  } F[] = {{"motor_torque_N_m", "N m", "motor_torque"},
+           {"wheel_torque_N_m", "N m", "wheel_torque"},
+           {"static_mesh_force_N", "N", "static_mesh_force"},
+           {"pinion_rotation_frequency_Hz", "Hz", "pinion_rotation_frequency"},
+           {"gear_rotation_frequency_Hz", "Hz", "gear_rotation_frequency"},
+           {"mesh_frequency_Hz", "Hz", "mesh_frequency"}};
+  double V;
+  vtg_params_get(params, "gear.rig.speed", &V);
+  cli_rows_number(o, "speed_kmh", "km/h", V * 3.6);
+  for (size_t k = 0; k < sizeof F / sizeof F[0]; ++k) {
+    double v;
+    vtg_gear_rig_get(rig, F[k].figure, &v);
+    cli_rows_number(o, F[k].name, F[k].unit, v);
+  }
+  cli_rows_number(o, "sample_rate_Hz", "Hz", fs);
+  cli_rows_int(o, "rows", (long long)rows);
+}
+
+/* Channel statistics and the DMF amplitudes at the mesh frequency and its sidebands (null: 8 samples or fewer). */
+static void channel_rows(cli_rows *o, const double *data, size_t rows, double fs)
+{
+  const channel_stats d = stats(data, VTG_GEAR_RIG_DMF, rows), t = stats(data, VTG_GEAR_RIG_DTE, rows);
+  const channel_stats p = stats(data, VTG_GEAR_RIG_PINION_ACC, rows), g = stats(data, VTG_GEAR_RIG_GEAR_ACC, rows);
+  cli_rows_number(o, "dmf_mean_N", "N", d.mean);
+  cli_rows_number(o, "dmf_rms_N", "N", d.rms);
+  cli_rows_number(o, "dmf_ac_rms_N", "N", d.ac);
+  cli_rows_number(o, "dmf_max_N", "N", d.max);
+  cli_rows_number(o, "dmf_min_N", "N", d.min);
+  cli_rows_number(o, "dte_mean_m", "m", t.mean);
+  cli_rows_number(o, "dte_ac_rms_m", "m", t.ac);
+  cli_rows_number(o, "pinion_ang_acc_rms_rad_s2", "rad/s^2", p.rms);
+  cli_rows_number(o, "pinion_ang_acc_max_rad_s2", "rad/s^2", fmax(fabs(p.max), fabs(p.min)));
+  cli_rows_number(o, "gear_ang_acc_rms_rad_s2", "rad/s^2", g.rms);
+  cli_rows_number(o, "gear_ang_acc_max_rad_s2", "rad/s^2", fmax(fabs(g.max), fabs(g.min)));
+  /* the table's channel lines: mean, rms, highest and lowest value */
+  cli_rows_table_only(o, "dte_rms_m", "m", t.rms);
+  cli_rows_table_only(o, "dte_high_m", "m", t.max);
+  cli_rows_table_only(o, "dte_low_m", "m", t.min);
+  cli_rows_table_only(o, "pinion_ang_acc_mean_rad_s2", "rad/s^2", p.mean);
+  cli_rows_table_only(o, "pinion_ang_acc_high_rad_s2", "rad/s^2", p.max);
+  cli_rows_table_only(o, "pinion_ang_acc_low_rad_s2", "rad/s^2", p.min);
+  cli_rows_table_only(o, "gear_ang_acc_mean_rad_s2", "rad/s^2", g.mean);
+  cli_rows_table_only(o, "gear_ang_acc_high_rad_s2", "rad/s^2", g.max);
+  cli_rows_table_only(o, "gear_ang_acc_low_rad_s2", "rad/s^2", g.min);
+  const double fm = cli_rows_value(o, "mesh_frequency_Hz"), fp = cli_rows_value(o, "pinion_rotation_frequency_Hz");
+  const double fg = cli_rows_value(o, "gear_rotation_frequency_Hz");
+  static const char *const name[6] = {"dmf_amp_fm_N", "dmf_amp_fm_plus_fpinion_N", "dmf_amp_fm_minus_fpinion_N",
+                                      "dmf_amp_fm_plus_fgear_N", "dmf_amp_fm_minus_fgear_N", "dmf_amp_fpinion_N"};
+  const double at[6] = {fm, fm + fp, fm - fp, fm + fg, fm - fg, fp};
+  for (int k = 0; k < 6; ++k)
+    cli_rows_number_or_null(o, name[k], "N",
+                            rows > 8 ? peak_near(data + VTG_GEAR_RIG_DMF, VTG_GEAR_RIG_NCHAN, rows, fs, at[k], 2, d.mean)
+                                     : NAN);
+}
+
+static void print_channel(const cli_rows *o, const char *label, const char *mean, const char *rms, const char *hi,
+                          const char *lo)
+{
+  printf("  %-26s %14.6g %14.6g %14.6g %14.6g\n", label, cli_rows_value(o, mean), cli_rows_value(o, rms),
+         cli_rows_value(o, hi), cli_rows_value(o, lo));
+}
+
+static void print_table(const cli_rows *o, const dmf_spectrum *sp)
+{
+#define V(name) cli_rows_value(o, name)
+  printf("gear rig at %.1f km/h: motor torque %.1f N m, wheel torque %.1f N m, static mesh force %.1f N\n",
+         V("speed_kmh"), V("motor_torque_N_m"), V("wheel_torque_N_m"), V("static_mesh_force_N"));
+  printf("  pinion %.3f Hz, gear %.3f Hz, mesh %.2f Hz; %zu samples at %.0f Hz\n", V("pinion_rotation_frequency_Hz"),
+         V("gear_rotation_frequency_Hz"), V("mesh_frequency_Hz"), (size_t)V("rows"), V("sample_rate_Hz"));
+  printf("  %-26s %14s %14s %14s %14s\n", "channel", "mean", "rms", "max", "min");
+  print_channel(o, "dmf_N", "dmf_mean_N", "dmf_rms_N", "dmf_max_N", "dmf_min_N");
+  print_channel(o, "dte_m", "dte_mean_m", "dte_rms_m", "dte_high_m", "dte_low_m");
+  print_channel(o, "pinion_ang_acc_rad_s2", "pinion_ang_acc_mean_rad_s2", "pinion_ang_acc_rms_rad_s2",
+                "pinion_ang_acc_high_rad_s2", "pinion_ang_acc_low_rad_s2");
+  print_channel(o, "gear_ang_acc_rad_s2", "gear_ang_acc_mean_rad_s2", "gear_ang_acc_rms_rad_s2",
+                "gear_ang_acc_high_rad_s2", "gear_ang_acc_low_rad_s2");
+  printf("  DMF amplitude: f_m %.4g N, f_m+-f_pinion %.4g / %.4g N, f_m+-f_gear %.4g / %.4g N, f_pinion %.4g N\n",
+         V("dmf_amp_fm_N"), V("dmf_amp_fm_plus_fpinion_N"), V("dmf_amp_fm_minus_fpinion_N"),
+         V("dmf_amp_fm_plus_fgear_N"), V("dmf_amp_fm_minus_fgear_N"), V("dmf_amp_fpinion_N"));
+  printf("  separations %.0f, back-flank contacts %.0f\n", V("separations"), V("back_contacts"));
+#undef V
+  if (!sp->status) {
+    const size_t npk = sp->npk;
+    printf("  largest DMF spectrum lines (Hann):");
+    for (size_t k = 0; k < npk && k < 6; ++k)
+      printf(" %.1f Hz %.4g N%s", sp->f[sp->peaks[k]], sp->a[sp->peaks[k]], k + 1 < npk && k < 5 ? "," : "");
+    printf("\n");
+  }
 }
 
 int cmd_gear_rig(int argc, char **argv)
 {
+  static const char *cmd = "gear-rig";
   cli_common c;
-  const char *cmd = "gear-rig";
   vtg_gear_rig *rig = NULL;
   double *data = NULL;
+  dmf_spectrum sp = {0};
+  size_t rows = 0;
+  int status = 1;
   if (cli_help_requested(argc, argv, help)) return 0;
   if (cli_begin(&c, cmd)) return 1;
-  for (int i = 1; i < argc; ++i) {
-    int r = cli_common_option(&c, cmd, argc, argv, &i);
-    if (r < 0) goto fail;
-    if (r > 0) continue;
-    double v;
-    if (strcmp(argv[i], "--speed-kmh") == 0) {
-      if (cli_double_arg(cmd, argc, argv, &i, &v) || cli_set(&c, cmd, "gear.rig.speed", v / 3.6)) goto fail;
-    } else if (strcmp(argv[i], "--pinion-eccentricity") == 0) {
-      if (cli_double_arg(cmd, argc, argv, &i, &v) || cli_set(&c, cmd, "gear.pinion.eccentricity", v)) goto fail;
-    } else if (strcmp(argv[i], "--gear-eccentricity") == 0) {
-      if (cli_double_arg(cmd, argc, argv, &i, &v) || cli_set(&c, cmd, "gear.wheel.eccentricity", v)) goto fail;
-    } else if (strcmp(argv[i], "--duration") == 0) {
-      if (cli_double_arg(cmd, argc, argv, &i, &v) || cli_set(&c, cmd, "gear.rig.duration", v)) goto fail;
-    } else if (argv[i][0] == '-') {
-      cli_usage_error(cmd, "unknown option '%s' (see --help)", argv[i]);
-      goto fail;
-    } else if (cli_load_case(&c, cmd, argv[i])) goto fail;
-  }
-  if (cli_parse_only) goto fail; /* the fuzz harness stops after the command line (cli.h) */
-  int rc = vtg_gear_rig_create(c.ctx, c.params, &rig);
-  if (rc) {
-    cli_fail(cmd, c.ctx, rc);
-    goto fail;
-  }
-  size_t rows = 0;
-  vtg_gear_rig_rows(rig, &rows);
-  data = malloc(rows * VTG_GEAR_RIG_NCHAN * sizeof *data);
-  if (!data) {
-    cli_error(cmd, "out of memory for %zu rows", rows);
-    goto fail;
-  }
-  if ((rc = vtg_gear_rig_run(rig, data, rows * VTG_GEAR_RIG_NCHAN))) {
-    cli_fail(cmd, c.ctx, rc);
-    goto fail;
-  }
-  if (c.out_dir) {
-    if (cli_make_out_dir(&c, cmd)) goto fail;
-    /* one layout (docs/outputs.md): t counted from the end of the settling, gear.rig.settle */
-    const char *names[VTG_GEAR_RIG_NCHAN], *units[VTG_GEAR_RIG_NCHAN];
-    for (size_t j = 0; j < VTG_GEAR_RIG_NCHAN; ++j) {
-      names[j] = vtg_gear_rig_channel_name(j);
-      units[j] = vtg_gear_rig_channel_unit(j);
-    }
-    double settle = 0, rate = 1;
-    vtg_params_get(c.params, "gear.rig.settle", &settle);
-    vtg_params_get(c.params, "gear.rig.sample_rate", &rate);
-    char path[4096];
-    snprintf(path, sizeof path, "%s/channels.csv", c.out_dir);
-    const double t0 = rows ? data[VTG_GEAR_RIG_TIME] - settle : 0.0;
-    const double last = rows ? data[(rows - 1) * VTG_GEAR_RIG_NCHAN + VTG_GEAR_RIG_TIME] - settle : 0.0;
-    const double interval = rows > 1 ? (last - t0) / (double)(rows - 1) : 1.0 / rate;
-    if (output_channels(cmd, path, VTG_FORMAT_CSV, c.params, rows, VTG_GEAR_RIG_NCHAN, data, names, units, t0,
-                        interval, 0, NULL, NULL))
-      goto fail;
-  }
-  double V, Tm, Tw, fp, fg, fm, F0, sep, back;
-  vtg_params_get(c.params, "gear.rig.speed", &V);
-  vtg_gear_rig_get(rig, "motor_torque", &Tm);
-  vtg_gear_rig_get(rig, "wheel_torque", &Tw);
-  vtg_gear_rig_get(rig, "pinion_rotation_frequency", &fp);
-  vtg_gear_rig_get(rig, "gear_rotation_frequency", &fg);
-  vtg_gear_rig_get(rig, "mesh_frequency", &fm);
-  vtg_gear_rig_get(rig, "static_mesh_force", &F0);
+  if (cli_parse_options(&c, cmd, argc, argv, option, NULL, CLI_CASE | CLI_PARSE_STOP)) goto done;
+  if (run_rig(&c, cmd, &rig, &data, &rows)) goto done;
+  if (c.out_dir && write_channels(&c, cmd, data, rows)) goto done;
+  const double fs = rows > 1 ? 1.0 / (data[VTG_GEAR_RIG_NCHAN] - data[0]) : 0.0;
+  cli_rows o;
+  cli_rows_init(&o);
+  operating_rows(&o, c.params, rig, fs, rows);
+  channel_rows(&o, data, rows, fs);
+  if (spectrum(&c, cmd, data, rows, fs, cli_rows_value(&o, "dmf_mean_N"), &sp)) goto done;
+  cli_rows_json_fn(&o, "dmf_peaks", peaks_json, &sp);
+  double sep, back;
   vtg_gear_rig_get(rig, "separations", &sep);
   vtg_gear_rig_get(rig, "back_contacts", &back);
-  double fs = rows > 1 ? 1.0 / (data[VTG_GEAR_RIG_NCHAN] - data[0]) : 0.0;
-  double dm, dr, dac, dmax, dmin, tm, tr, tac, tmax, tmin, pm, pr, pac, pmax, pmin, gm, gr, gac, gmax, gmin;
-  stats(data, VTG_GEAR_RIG_DMF, rows, &dm, &dr, &dac, &dmax, &dmin);
-  stats(data, VTG_GEAR_RIG_DTE, rows, &tm, &tr, &tac, &tmax, &tmin);
-  stats(data, VTG_GEAR_RIG_PINION_ACC, rows, &pm, &pr, &pac, &pmax, &pmin);
-  stats(data, VTG_GEAR_RIG_GEAR_ACC, rows, &gm, &gr, &gac, &gmax, &gmin);
-  const double *dmf = data + VTG_GEAR_RIG_DMF;
-  double a_fm = rows > 8 ? peak_near(dmf, VTG_GEAR_RIG_NCHAN, rows, fs, fm, 2, dm) : NAN;
-  double a_fmp = rows > 8 ? peak_near(dmf, VTG_GEAR_RIG_NCHAN, rows, fs, fm + fp, 2, dm) : NAN;
-  double a_fmm = rows > 8 ? peak_near(dmf, VTG_GEAR_RIG_NCHAN, rows, fs, fm - fp, 2, dm) : NAN;
-  double a_fgp = rows > 8 ? peak_near(dmf, VTG_GEAR_RIG_NCHAN, rows, fs, fm + fg, 2, dm) : NAN;
-  double a_fgm = rows > 8 ? peak_near(dmf, VTG_GEAR_RIG_NCHAN, rows, fs, fm - fg, 2, dm) : NAN;
-  double a_fp = rows > 8 ? peak_near(dmf, VTG_GEAR_RIG_NCHAN, rows, fs, fp, 2, dm) : NAN;
-  /* DMF amplitude spectrum with the signal subsystem (Hann window, coherent gain corrected) */
-  size_t nspec = vtg_signal_spectrum_size(rows), peaks[12], npk = 0;
-  double *dmf_col = malloc(rows * sizeof *dmf_col), *sf = malloc(nspec * sizeof *sf), *sa = malloc(nspec * sizeof *sa);
-  if (!dmf_col || !sf || !sa) {
-    free(dmf_col), free(sf), free(sa);
-    cli_error(cmd, "out of memory for the spectrum");
-    goto fail;
-  }
-  for (size_t i = 0; i < rows; ++i) dmf_col[i] = data[i * VTG_GEAR_RIG_NCHAN + VTG_GEAR_RIG_DMF] - dm; /* mean removed */
-  int src = rows >= 2 ? vtg_signal_amplitude_spectrum(c.ctx, dmf_col, rows, fs, VTG_WINDOW_HANN, sf, sa) : VTG_E_DIM;
-  if (!src) {
-    vtg_signal_find_peaks(c.ctx, sa, nspec, 0.0, 12, peaks, &npk);
-  }
-  if (!src && c.out_dir) {
-    vtg__afile fa;
-    FILE *f = cli_open_out(&c, cmd, "dmf_spectrum.csv", &fa);
-    if (f) {
-      fprintf(f, "frequency_Hz,dmf_amplitude_N\n");
-      for (size_t k = 1; k < nspec; ++k) fprintf(f, "%.6g,%.6g\n", sf[k], sa[k]);
-    }
-    if (!f || cli_close_out(cmd, &fa)) {
-      free(dmf_col), free(sf), free(sa);
-      goto fail;
-    }
-  }
-  if (c.json) {
-    json_writer w;
-    json_begin(&w, stdout);
-    json_object_begin(&w);
-    json_kv_number(&w, "speed_kmh", V * 3.6);
-    json_kv_number(&w, "motor_torque_N_m", Tm);
-    json_kv_number(&w, "wheel_torque_N_m", Tw);
-    json_kv_number(&w, "static_mesh_force_N", F0);
-    json_kv_number(&w, "pinion_rotation_frequency_Hz", fp);
-    json_kv_number(&w, "gear_rotation_frequency_Hz", fg);
-    json_kv_number(&w, "mesh_frequency_Hz", fm);
-    json_kv_number(&w, "sample_rate_Hz", fs);
-    json_kv_int(&w, "rows", (long long)rows);
-    json_kv_number(&w, "dmf_mean_N", dm);
-    json_kv_number(&w, "dmf_rms_N", dr);
-    json_kv_number(&w, "dmf_ac_rms_N", dac);
-    json_kv_number(&w, "dmf_max_N", dmax);
-    json_kv_number(&w, "dmf_min_N", dmin);
-    json_kv_number(&w, "dte_mean_m", tm);
-    json_kv_number(&w, "dte_ac_rms_m", tac);
-    json_kv_number(&w, "pinion_ang_acc_rms_rad_s2", pr);
-    json_kv_number(&w, "pinion_ang_acc_max_rad_s2", fmax(fabs(pmax), fabs(pmin)));
-    json_kv_number(&w, "gear_ang_acc_rms_rad_s2", gr);
-    json_kv_number(&w, "gear_ang_acc_max_rad_s2", fmax(fabs(gmax), fabs(gmin)));
-    json_kv_number_or_null(&w, "dmf_amp_fm_N", a_fm); /* null: 8 samples or fewer */
-    json_kv_number_or_null(&w, "dmf_amp_fm_plus_fpinion_N", a_fmp); /* null: 8 samples or fewer */
-    json_kv_number_or_null(&w, "dmf_amp_fm_minus_fpinion_N", a_fmm); /* null: 8 samples or fewer */
-    json_kv_number_or_null(&w, "dmf_amp_fm_plus_fgear_N", a_fgp); /* null: 8 samples or fewer */
-    json_kv_number_or_null(&w, "dmf_amp_fm_minus_fgear_N", a_fgm); /* null: 8 samples or fewer */
-    json_kv_number_or_null(&w, "dmf_amp_fpinion_N", a_fp); /* null: 8 samples or fewer */
-    json_key(&w, "dmf_peaks");
-    json_array_begin(&w);
-    for (size_t k = 0; k < npk && !src; ++k) {
-      json_object_begin(&w);
-      json_kv_number(&w, "frequency_Hz", sf[peaks[k]]);
-      json_kv_number(&w, "amplitude_N", sa[peaks[k]]);
-      json_object_end(&w);
-    }
-    json_array_end(&w);
-    json_kv_int(&w, "separations", (long long)sep);
-    json_kv_int(&w, "back_contacts", (long long)back);
-    json_object_end(&w);
-    json_end(&w);
-  } else if (!c.quiet) {
-    printf("gear rig at %.1f km/h: motor torque %.1f N m, wheel torque %.1f N m, static mesh force %.1f N\n", V * 3.6, Tm,
-           Tw, F0);
-    printf("  pinion %.3f Hz, gear %.3f Hz, mesh %.2f Hz; %zu samples at %.0f Hz\n", fp, fg, fm, rows, fs);
-    printf("  %-26s %14s %14s %14s %14s\n", "channel", "mean", "rms", "max", "min");
-    printf("  %-26s %14.6g %14.6g %14.6g %14.6g\n", "dmf_N", dm, dr, dmax, dmin);
-    printf("  %-26s %14.6g %14.6g %14.6g %14.6g\n", "dte_m", tm, tr, tmax, tmin);
-    printf("  %-26s %14.6g %14.6g %14.6g %14.6g\n", "pinion_ang_acc_rad_s2", pm, pr, pmax, pmin);
-    printf("  %-26s %14.6g %14.6g %14.6g %14.6g\n", "gear_ang_acc_rad_s2", gm, gr, gmax, gmin);
-    printf("  DMF amplitude: f_m %.4g N, f_m+-f_pinion %.4g / %.4g N, f_m+-f_gear %.4g / %.4g N, f_pinion %.4g N\n", a_fm,
-           a_fmp, a_fmm, a_fgp, a_fgm, a_fp);
-    printf("  separations %.0f, back-flank contacts %.0f\n", sep, back);
-    if (!src) {
-      printf("  largest DMF spectrum lines (Hann):");
-      for (size_t k = 0; k < npk && k < 6; ++k) printf(" %.1f Hz %.4g N%s", sf[peaks[k]], sa[peaks[k]], k + 1 < npk && k < 5 ? "," : "");
-      printf("\n");
-    }
-  }
-  free(dmf_col);
-  free(sf);
-  free(sa);
+  cli_rows_int(&o, "separations", (long long)sep);
+  cli_rows_int(&o, "back_contacts", (long long)back);
+  if (c.json) cli_rows_print_json(&o);
+  else if (!c.quiet) print_table(&o, &sp);
+  status = 0;
+done:
+  free(sp.f);
+  free(sp.a);
   free(data);
   vtg_gear_rig_destroy(rig);
   cli_end(&c);
-  return 0;
-fail:
-  free(data);
-  vtg_gear_rig_destroy(rig);
-  cli_end(&c);
-  return 1;
+  return status;
 }

@@ -1,7 +1,7 @@
 /* vtgear hertz: Hertz contact ellipse, approach and peak pressure from the relative curvatures. */
 #include <string.h>
 #include "cli.h"
-#include "json.h"
+#include "rows.h"
 
 static void help(void)
 {
@@ -16,67 +16,59 @@ static void help(void)
          "  m, n (Timoshenko-Goodier coefficients), stiffness_N_per_m1_5 (N = k delta^1.5)\n");
 }
 
+typedef struct {
+  double A, B, N, E, nu;
+  int have; /* bits: 1 --curvature-x, 2 --curvature-y, 4 --load */
+} hertz_input;
+
+static int option(cli_common *c, const char *cmd, int argc, char **argv, int *i, void *user)
+{
+  (void)c;
+  hertz_input *in = user;
+  static const char *const flag[5] = {"--curvature-x", "--curvature-y", "--load", "--young", "--poisson"};
+  double *dst[5] = {&in->A, &in->B, &in->N, &in->E, &in->nu};
+  for (int k = 0; k < 5; ++k)
+    if (strcmp(argv[*i], flag[k]) == 0) {
+      if (cli_double_arg(cmd, argc, argv, i, dst[k])) return -1;
+      if (k < 3) in->have |= 1 << k;
+      return 1;
+    }
+  return 0;
+}
+
 int cmd_hertz(int argc, char **argv)
 {
+  static const char *cmd = "hertz";
   cli_common c;
   if (cli_help_requested(argc, argv, help)) return 0;
-  if (cli_begin(&c, "hertz")) return 1;
-  double A = -1, B = -1, N = -1, E, nu;
-  vtg_params_get(c.params, "contact.material.young", &E);
-  vtg_params_get(c.params, "contact.material.poisson", &nu);
-  int haveA = 0, haveB = 0, haveN = 0;
-  for (int i = 1; i < argc; ++i) {
-    int r = cli_common_option(&c, "hertz", argc, argv, &i);
-    if (r < 0) goto fail;
-    if (r > 0) continue;
-    if (strcmp(argv[i], "--curvature-x") == 0) {
-      if (cli_double_arg("hertz", argc, argv, &i, &A)) goto fail;
-      haveA = 1;
-    } else if (strcmp(argv[i], "--curvature-y") == 0) {
-      if (cli_double_arg("hertz", argc, argv, &i, &B)) goto fail;
-      haveB = 1;
-    } else if (strcmp(argv[i], "--load") == 0) {
-      if (cli_double_arg("hertz", argc, argv, &i, &N)) goto fail;
-      haveN = 1;
-    } else if (strcmp(argv[i], "--young") == 0) {
-      if (cli_double_arg("hertz", argc, argv, &i, &E)) goto fail;
-    } else if (strcmp(argv[i], "--poisson") == 0) {
-      if (cli_double_arg("hertz", argc, argv, &i, &nu)) goto fail;
-    } else {
-      cli_usage_error("hertz", "unknown option '%s' (see --help)", argv[i]);
-      goto fail;
-    }
-  }
-  if (cli_refuse_out(&c, "hertz")) goto fail;
-  if (!haveA || !haveB || !haveN) {
-    cli_usage_error("hertz", "--curvature-x, --curvature-y and --load are required (see --help)");
+  if (cli_begin(&c, cmd)) return 1;
+  hertz_input in = {-1, -1, -1, 0, 0, 0};
+  vtg_params_get(c.params, "contact.material.young", &in.E);
+  vtg_params_get(c.params, "contact.material.poisson", &in.nu);
+  if (cli_parse_options(&c, cmd, argc, argv, option, &in, CLI_NO_OUT)) goto fail;
+  if (in.have != 7) {
+    cli_usage_error(cmd, "--curvature-x, --curvature-y and --load are required (see --help)");
     goto fail;
   }
   double a, b, d, p0, m, n, r, k;
-  int rc = vtg_hertz_solve(c.ctx, A, B, N, E, nu, &a, &b, &d, &p0);
-  if (!rc) rc = vtg_hertz_coefficients(c.ctx, A, B, &m, &n, &r);
-  if (!rc) rc = vtg_hertz_stiffness(c.ctx, A, B, E, nu, &k);
+  int rc = vtg_hertz_solve(c.ctx, in.A, in.B, in.N, in.E, in.nu, &a, &b, &d, &p0);
+  if (!rc) rc = vtg_hertz_coefficients(c.ctx, in.A, in.B, &m, &n, &r);
+  if (!rc) rc = vtg_hertz_stiffness(c.ctx, in.A, in.B, in.E, in.nu, &k);
   if (rc) {
-    cli_fail("hertz", c.ctx, rc);
+    cli_fail(cmd, c.ctx, rc);
     goto fail;
   }
-  if (c.json) {
-    json_writer w;
-    json_begin(&w, stdout);
-    json_object_begin(&w);
-    json_kv_number(&w, "a_m", a);
-    json_kv_number(&w, "b_m", b);
-    json_kv_number(&w, "penetration_m", d);
-    json_kv_number(&w, "p0_Pa", p0);
-    json_kv_number(&w, "m", m);
-    json_kv_number(&w, "n", n);
-    json_kv_number(&w, "stiffness_N_per_m1_5", k);
-    json_object_end(&w);
-    json_end(&w);
-  } else if (!c.quiet) {
-    printf("%-22s %.6g\n%-22s %.6g\n%-22s %.6g\n%-22s %.6g\n%-22s %.6g\n%-22s %.6g\n%-22s %.6g\n", "a_m", a, "b_m", b,
-           "penetration_m", d, "p0_Pa", p0, "m", m, "n", n, "stiffness_N_per_m1_5", k);
-  }
+  cli_rows rows;
+  cli_rows_init(&rows);
+  cli_rows_number(&rows, "a_m", "m", a);
+  cli_rows_number(&rows, "b_m", "m", b);
+  cli_rows_number(&rows, "penetration_m", "m", d);
+  cli_rows_number(&rows, "p0_Pa", "Pa", p0);
+  cli_rows_number(&rows, "m", "", m);
+  cli_rows_number(&rows, "n", "", n);
+  cli_rows_number(&rows, "stiffness_N_per_m1_5", "N/m^1.5", k);
+  if (c.json) cli_rows_print_json(&rows);
+  else if (!c.quiet) cli_rows_print_table(&rows, 22, "%.6g");
   cli_end(&c);
   return 0;
 fail:

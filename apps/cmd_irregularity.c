@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
-#include "json.h"
+#include "rows.h"
 
 static void help(void)
 {
@@ -19,6 +19,54 @@ static void help(void)
          "  \"rms\": {column: value}, \"file\"}.\n");
 }
 
+static int option(cli_common *c, const char *cmd, int argc, char **argv, int *i, void *user)
+{
+  (void)user;
+  static const char *const flag[5] = {"--length", "--step", "--seed", "--wavelength-min", "--wavelength-max"};
+  static const char *const key[5] = {"track.irregularity.length", "track.irregularity.step", "track.irregularity.seed",
+                                     "track.irregularity.wavelength_min", "track.irregularity.wavelength_max"};
+  const char *a = argv[*i];
+  if (strcmp(a, "--spectrum") == 0) {
+    const char *s = cli_string_arg(cmd, argc, argv, i);
+    if (!s) return -1;
+    int st = vtg_params_set_text(c->params, "track.irregularity.spectrum", s);
+    if (st) cli_fail(cmd, c->ctx, st);
+    return st ? -1 : 1;
+  }
+  for (int k = 0; k < 5; ++k)
+    if (strcmp(a, flag[k]) == 0) {
+      double v;
+      return cli_double_arg(cmd, argc, argv, i, &v) || cli_set(c, cmd, key[k], v) ? -1 : 1;
+    }
+  return 0;
+}
+
+static const char *const cols[9] = {"x_m", "vertical_m", "alignment_m", "crosslevel_rad", "gauge_m",
+                                    "left_vertical_m", "right_vertical_m", "left_lateral_m", "right_lateral_m"};
+
+/* Sample x = 0, dx, ..., (n - 1) dx: the sums of squares of the 8 columns, and each row to f when f is open. */
+static int sample(cli_common *c, const char *cmd, vtg_irregularity *irr, size_t n, double dx, FILE *f, double ss[8])
+{
+  for (size_t i = 0; i < n; ++i) {
+    double x = i * dx, o[VTG_IRR_COUNT];
+    int st = vtg_irregularity_eval(irr, x, o);
+    if (st) return cli_fail(cmd, c->ctx, st);
+    for (int k = 0; k < 8; ++k) ss[k] += o[k] * o[k];
+    if (f)
+      fprintf(f, "%.6f,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e\n", x, o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]);
+  }
+  return 0;
+}
+
+static void print_table(const cli_rows *o, const char *path)
+{
+  printf("spectrum %s, %zu samples over %g m at %g m, seed %.0f%s%s\n", cli_rows_str(o, "spectrum"),
+         (size_t)cli_rows_value(o, "samples"), cli_rows_value(o, "length_m"), cli_rows_value(o, "step_m"),
+         cli_rows_value(o, "seed"), path[0] ? ", written to " : "", path);
+  printf("%-18s %14s\n", "column", "rms");
+  for (int k = 0; k < 8; ++k) printf("%-18s %14.6e\n", cols[k + 1], cli_rows_value(o, cols[k + 1]));
+}
+
 int cmd_irregularity(int argc, char **argv)
 {
   cli_common c;
@@ -29,34 +77,7 @@ int cmd_irregularity(int argc, char **argv)
   FILE *f = NULL;
   vtg__afile fa;
   int rc = 1;
-  for (int i = 1; i < argc; ++i) {
-    int r = cli_common_option(&c, cmd, argc, argv, &i);
-    if (r < 0) goto done;
-    if (r > 0) continue;
-    double v;
-    const char *a = argv[i];
-    if (strcmp(a, "--spectrum") == 0) {
-      const char *s = cli_string_arg(cmd, argc, argv, &i);
-      int st = s ? vtg_params_set_text(c.params, "track.irregularity.spectrum", s) : -1;
-      if (!s) goto done;
-      if (st) {
-        cli_fail(cmd, c.ctx, st);
-        goto done;
-      }
-    } else if (strcmp(a, "--length") == 0 || strcmp(a, "--step") == 0 || strcmp(a, "--seed") == 0 ||
-               strcmp(a, "--wavelength-min") == 0 || strcmp(a, "--wavelength-max") == 0) {
-      const char *key = strcmp(a, "--length") == 0   ? "track.irregularity.length"
-                        : strcmp(a, "--step") == 0   ? "track.irregularity.step"
-                        : strcmp(a, "--seed") == 0   ? "track.irregularity.seed"
-                        : strcmp(a, "--wavelength-min") == 0 ? "track.irregularity.wavelength_min"
-                                                             : "track.irregularity.wavelength_max";
-      if (cli_double_arg(cmd, argc, argv, &i, &v) || cli_set(&c, cmd, key, v)) goto done;
-    } else if (a[0] == '-') {
-      cli_usage_error(cmd, "unknown option '%s' (see --help)", a);
-      goto done;
-    } else if (cli_load_case(&c, cmd, a)) goto done;
-  }
-  if (cli_parse_only) goto done; /* the fuzz harness stops after the command line (cli.h) */
+  if (cli_parse_options(&c, cmd, argc, argv, option, NULL, CLI_CASE | CLI_PARSE_STOP)) goto done;
   char spec[64];
   vtg_params_get_text(c.params, "track.irregularity.spectrum", spec, sizeof spec, NULL);
   if (strcmp(spec, "none") == 0) {
@@ -73,8 +94,6 @@ int cmd_irregularity(int argc, char **argv)
   vtg_params_get(c.params, "track.irregularity.step", &dx);
   vtg_params_get(c.params, "track.irregularity.seed", &seed);
   size_t n = (size_t)floor(L / dx + 1e-9) + 1;
-  static const char *cols[9] = {"x_m", "vertical_m", "alignment_m", "crosslevel_rad", "gauge_m",
-                                "left_vertical_m", "right_vertical_m", "left_lateral_m", "right_lateral_m"};
   char path[4096] = "";
   if (c.out_dir) {
     if (cli_make_out_dir(&c, cmd)) goto done;
@@ -84,48 +103,24 @@ int cmd_irregularity(int argc, char **argv)
     for (int k = 0; k < 9; ++k) fprintf(f, "%s%s", cols[k], k < 8 ? "," : "\n");
   }
   double ss[8] = {0};
-  for (size_t i = 0; i < n; ++i) {
-    double x = i * dx, o[VTG_IRR_COUNT];
-    st = vtg_irregularity_eval(irr, x, o);
-    if (st) {
-      cli_fail(cmd, c.ctx, st);
-      goto done;
-    }
-    for (int k = 0; k < 8; ++k) ss[k] += o[k] * o[k];
-    if (f)
-      fprintf(f, "%.6f,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e\n", x, o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7]);
-  }
+  if (sample(&c, cmd, irr, n, dx, f, ss)) goto done;
   if (f) {
     f = NULL;
     if (cli_close_out(cmd, &fa)) goto done;
   }
-  f = NULL;
-  if (c.json) {
-    json_writer w;
-    json_begin(&w, stdout);
-    json_object_begin(&w);
-    json_kv_string(&w, "spectrum", spec);
-    json_kv_number(&w, "length_m", L);
-    json_kv_number(&w, "step_m", dx);
-    json_kv_int(&w, "samples", (long long)n);
-    json_kv_int(&w, "seed", (long long)seed);
-    json_key(&w, "rms");
-    json_object_begin(&w);
-    for (int k = 0; k < 8; ++k) json_kv_number(&w, cols[k + 1], sqrt(ss[k] / n));
-    json_object_end(&w);
-    if (path[0]) json_kv_string(&w, "file", path);
-    else {
-      json_key(&w, "file");
-      json_null(&w);
-    }
-    json_object_end(&w);
-    json_end(&w);
-  } else if (!c.quiet) {
-    printf("spectrum %s, %zu samples over %g m at %g m, seed %.0f%s%s\n", spec, n, L, dx, seed, path[0] ? ", written to " : "",
-           path);
-    printf("%-18s %14s\n", "column", "rms");
-    for (int k = 0; k < 8; ++k) printf("%-18s %14.6e\n", cols[k + 1], sqrt(ss[k] / n));
-  }
+  cli_rows o;
+  cli_rows_init(&o);
+  cli_rows_text(&o, "spectrum", spec);
+  cli_rows_number(&o, "length_m", "m", L);
+  cli_rows_number(&o, "step_m", "m", dx);
+  cli_rows_int(&o, "samples", (long long)n);
+  cli_rows_int(&o, "seed", (long long)seed);
+  cli_rows_group(&o, "rms");
+  for (int k = 0; k < 8; ++k) cli_rows_number(&o, cols[k + 1], k == 2 ? "rad" : "m", sqrt(ss[k] / n));
+  cli_rows_group(&o, NULL);
+  cli_rows_text(&o, "file", path[0] ? path : NULL);
+  if (c.json) cli_rows_print_json(&o);
+  else if (!c.quiet) print_table(&o, path);
   rc = 0;
 done:
   if (f) cli_abort_out(&fa);

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
-#include "json.h"
+#include "rows.h"
 
 #define PI 3.14159265358979323846
 
@@ -40,6 +40,52 @@ static const char *const json_names[] = {
   "mass_pinion_kg", "mass_wheel_kg", "inertia_pinion_kg_m2", "inertia_wheel_kg_m2", "equivalent_mass_kg",
   "mesh_damping_N_s_per_m"};
 
+/* SI units of the quantities (the suffixes of json_names) */
+static const char *const units[] = {
+  "rad", "rad", "m", "rad", "rad", "m", "m", "m", "m", "m", "m", "m", "m", "m", "m", "", "", "", "", "N/m", "N/m", "N/m",
+  "N/m", "N/m", "kg", "kg", "kg m^2", "kg m^2", "kg", "N s/m"};
+
+typedef struct {
+  size_t n;
+  const double *angle, *k;
+} stiffness_table;
+
+static void table_json(json_writer *w, const void *user)
+{
+  const stiffness_table *t = user;
+  json_object_begin(w);
+  json_key(w, "angle_rad");
+  json_array_begin(w);
+  for (size_t i = 0; i < t->n; ++i) json_number(w, t->angle[i]);
+  json_array_end(w);
+  json_key(w, "stiffness_N_per_m");
+  json_array_begin(w);
+  for (size_t i = 0; i < t->n; ++i) json_number(w, t->k[i]);
+  json_array_end(w);
+  json_object_end(w);
+}
+
+/* The table view of the rows: row 2 + i holds quantities[i] in SI units. */
+static void print_table(const cli_rows *o, size_t n)
+{
+  double val[sizeof quantities / sizeof quantities[0]];
+  for (size_t i = 0; i < sizeof val / sizeof val[0]; ++i) val[i] = o->row[2 + i].value;
+  printf("gear pair (ISO 21771 geometry)\n");
+  printf("  %-28s %12.4f deg\n", "helix angle", val[0] * 180.0 / PI);
+  printf("  %-28s %12.4f deg\n", "base helix angle", val[1] * 180.0 / PI);
+  printf("  %-28s %12.4f deg\n", "transverse pressure angle", val[3] * 180.0 / PI);
+  printf("  %-28s %12.4f deg\n", "working pressure angle", val[4] * 180.0 / PI);
+  for (size_t i = 5; i < 15; ++i) printf("  %-28s %12.4f mm\n", quantities[i], val[i] * 1e3);
+  for (size_t i = 15; i < 19; ++i) printf("  %-28s %12.4f\n", quantities[i], val[i]);
+  printf("mesh stiffness over one mesh cycle (%zu points)\n", n);
+  for (size_t i = 19; i < 24; ++i) printf("  %-28s %12.4e N/m\n", quantities[i], val[i]);
+  printf("  %-28s %12.4f\n", "mean / ISO 6336 method B", val[19] / val[22]);
+  for (size_t i = 24; i < 26; ++i) printf("  %-28s %12.4f kg\n", quantities[i], val[i]);
+  for (size_t i = 26; i < 28; ++i) printf("  %-28s %12.4f kg m^2\n", quantities[i], val[i]);
+  printf("  %-28s %12.4f kg\n", quantities[28], val[28]);
+  printf("  %-28s %12.4e N s/m\n", quantities[29], val[29]);
+}
+
 int cmd_mesh_stiffness(int argc, char **argv)
 {
   cli_common c;
@@ -48,17 +94,7 @@ int cmd_mesh_stiffness(int argc, char **argv)
   double *ang = NULL, *k = NULL;
   if (cli_help_requested(argc, argv, help)) return 0;
   if (cli_begin(&c, cmd)) return 1;
-  for (int i = 1; i < argc; ++i) {
-    int r = cli_common_option(&c, cmd, argc, argv, &i);
-    if (r < 0) goto fail;
-    if (r > 0) continue;
-    if (argv[i][0] == '-') {
-      cli_usage_error(cmd, "unknown option '%s' (see --help)", argv[i]);
-      goto fail;
-    }
-    if (cli_load_case(&c, cmd, argv[i])) goto fail;
-  }
-  if (cli_parse_only) goto fail; /* the fuzz harness stops after the command line (cli.h) */
+  if (cli_parse_options(&c, cmd, argc, argv, NULL, NULL, CLI_CASE | CLI_PARSE_STOP)) goto fail;
   int rc = vtg_gear_pair_create(c.ctx, c.params, &pair);
   if (rc) {
     cli_fail(cmd, c.ctx, rc);
@@ -107,42 +143,15 @@ int cmd_mesh_stiffness(int argc, char **argv)
     }
     if (cli_close_out(cmd, &fa)) goto fail;
   }
-  if (c.json) {
-    json_writer w;
-    json_begin(&w, stdout);
-    json_object_begin(&w);
-    json_kv_number(&w, "helix_angle_deg", val[0] * 180.0 / PI);
-    json_kv_number(&w, "working_pressure_angle_deg", val[4] * 180.0 / PI);
-    for (size_t i = 0; i < nq; ++i) json_kv_number(&w, json_names[i], val[i]);
-    json_key(&w, "table");
-    json_object_begin(&w);
-    json_key(&w, "angle_rad");
-    json_array_begin(&w);
-    for (size_t i = 0; i < n; ++i) json_number(&w, ang[i]);
-    json_array_end(&w);
-    json_key(&w, "stiffness_N_per_m");
-    json_array_begin(&w);
-    for (size_t i = 0; i < n; ++i) json_number(&w, k[i]);
-    json_array_end(&w);
-    json_object_end(&w);
-    json_object_end(&w);
-    json_end(&w);
-  } else if (!c.quiet) {
-    printf("gear pair (ISO 21771 geometry)\n");
-    printf("  %-28s %12.4f deg\n", "helix angle", val[0] * 180.0 / PI);
-    printf("  %-28s %12.4f deg\n", "base helix angle", val[1] * 180.0 / PI);
-    printf("  %-28s %12.4f deg\n", "transverse pressure angle", val[3] * 180.0 / PI);
-    printf("  %-28s %12.4f deg\n", "working pressure angle", val[4] * 180.0 / PI);
-    for (size_t i = 5; i < 15; ++i) printf("  %-28s %12.4f mm\n", quantities[i], val[i] * 1e3);
-    for (size_t i = 15; i < 19; ++i) printf("  %-28s %12.4f\n", quantities[i], val[i]);
-    printf("mesh stiffness over one mesh cycle (%zu points)\n", n);
-    for (size_t i = 19; i < 24; ++i) printf("  %-28s %12.4e N/m\n", quantities[i], val[i]);
-    printf("  %-28s %12.4f\n", "mean / ISO 6336 method B", val[19] / val[22]);
-    for (size_t i = 24; i < 26; ++i) printf("  %-28s %12.4f kg\n", quantities[i], val[i]);
-    for (size_t i = 26; i < 28; ++i) printf("  %-28s %12.4f kg m^2\n", quantities[i], val[i]);
-    printf("  %-28s %12.4f kg\n", quantities[28], val[28]);
-    printf("  %-28s %12.4e N s/m\n", quantities[29], val[29]);
-  }
+  cli_rows o;
+  cli_rows_init(&o);
+  cli_rows_number(&o, "helix_angle_deg", "deg", val[0] * 180.0 / PI);
+  cli_rows_number(&o, "working_pressure_angle_deg", "deg", val[4] * 180.0 / PI);
+  for (size_t i = 0; i < nq; ++i) cli_rows_number(&o, json_names[i], units[i], val[i]);
+  stiffness_table tab = {n, ang, k};
+  cli_rows_json_fn(&o, "table", table_json, &tab);
+  if (c.json) cli_rows_print_json(&o);
+  else if (!c.quiet) print_table(&o, n);
   free(ang);
   free(k);
   vtg_gear_pair_destroy(pair);

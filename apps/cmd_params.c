@@ -63,23 +63,21 @@ static void print_markdown(void)
   }
 }
 
+static int option(cli_common *c, const char *cmd, int argc, char **argv, int *i, void *user)
+{
+  (void)c, (void)cmd, (void)argc;
+  if (strcmp(argv[*i], "--markdown") != 0) return 0;
+  *(int *)user = 1;
+  return 1;
+}
+
 int cmd_params(int argc, char **argv)
 {
   cli_common c;
   int markdown = 0;
   if (cli_help_requested(argc, argv, help)) return 0;
   if (cli_begin(&c, "params")) return 1;
-  for (int i = 1; i < argc; ++i) {
-    int r = cli_common_option(&c, "params", argc, argv, &i);
-    if (r < 0) goto fail;
-    if (r > 0) continue;
-    if (strcmp(argv[i], "--markdown") == 0) markdown = 1;
-    else if (argv[i][0] == '-') {
-      cli_usage_error("params", "unknown option '%s' (see --help)", argv[i]);
-      goto fail;
-    } else if (cli_load_case(&c, "params", argv[i])) goto fail;
-  }
-  if (cli_refuse_out(&c, "params")) goto fail;
+  if (cli_parse_options(&c, "params", argc, argv, option, &markdown, CLI_CASE | CLI_NO_OUT)) goto fail;
   if (markdown) {
     print_markdown();
   } else if (c.json) {

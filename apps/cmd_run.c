@@ -11,8 +11,6 @@
 #include "run_case.h"
 #include "run_output.h"
 
-
-
 static void help(void)
 {
   printf("usage: vtgear run [CASE] [--set key=value ...] [--speed-kmh V] [--wheelset flexible|rigid]\n"
@@ -45,21 +43,69 @@ static int takes_value(const char *a)
          strcmp(a, "--progress-interval") == 0 || run_input_by_flag(a) != NULL;
 }
 
+typedef struct {
+  int format, want_progress;
+  double interval; /* s between progress lines */
+} run_options;
+
+static int option(cli_common *c, const char *cmd, int argc, char **argv, int *i, void *user)
+{
+  run_options *opt = user;
+  const run_input *in = run_input_by_flag(argv[*i]);
+  if (in) {
+    const char *s = cli_string_arg(cmd, argc, argv, i);
+    if (!s) return -1;
+    int rc = run_input_apply(c->params, in, s);
+    if (rc && in->unit != 0.0 && rc == VTG_E_PARSE) cli_usage_error(cmd, "option %s: '%s' is not a number", in->flag, s);
+    else if (rc) cli_fail(cmd, c->ctx, rc);
+    return rc ? -1 : 1;
+  }
+  if (strcmp(argv[*i], "--format") == 0) {
+    const char *s = cli_string_arg(cmd, argc, argv, i);
+    if (!s) return -1;
+    if (strcmp(s, "csv") == 0) opt->format = VTG_FORMAT_CSV;
+    else if (strcmp(s, "h5") == 0 || strcmp(s, "hdf5") == 0) opt->format = VTG_FORMAT_HDF5;
+    else {
+      cli_error(cmd, "--format '%s': expected csv or h5", s);
+      return -1;
+    }
+    return 1;
+  }
+  if (strcmp(argv[*i], "--progress") == 0) {
+    opt->want_progress = 1;
+    return 1;
+  }
+  if (strcmp(argv[*i], "--progress-interval") != 0) return 0;
+  if (cli_double_arg(cmd, argc, argv, i, &opt->interval)) return -1;
+  if (!(opt->interval > 0)) {
+    cli_error(cmd, "--progress-interval %g: expected seconds > 0", opt->interval);
+    return -1;
+  }
+  opt->want_progress = 1;
+  return 1;
+}
+
+/* The table view of the result rows: every summary figure (the JSON's "wheelset" and "provenance" aside). */
+static void print_table(const cli_rows *o, const char *wheelset, const char *out_dir, int format, size_t rows)
+{
+  printf("motor car-track run (%s wheelsets)\n", wheelset);
+  for (size_t i = 0; i < o->n; ++i)
+    if (o->row[i].kind == CLI_ROW_NUMBER) printf("  %-32s %.6g\n", o->row[i].name, o->row[i].value);
+  if (out_dir)
+    printf("wrote %s/summary.json and %s/channels.%s (%zu rows)\n", out_dir, out_dir,
+           format == VTG_FORMAT_HDF5 ? "h5" : "csv", rows);
+}
+
 int cmd_run(int argc, char **argv)
 {
   static const char *cmd = "run";
   cli_common c;
   vtg_vehicle_run *run = NULL;
-  int status = 1, format = VTG_FORMAT_CSV, want_progress = 0;
-  double interval = 10.0;
+  int status = 1;
+  if (cli_help_requested(argc, argv, help)) return 0;
   if (cli_begin(&c, cmd)) return 1;
-  int has_case = 0;
+  int has_case = 0; /* without a case file the embedded default case is the base of the options */
   for (int i = 1; i < argc; ++i) {
-    if (cli_is_help(argv[i])) {
-      help();
-      cli_end(&c);
-      return 0;
-    }
     if (takes_value(argv[i])) ++i;
     else if (argv[i][0] != '-') has_case = 1;
   }
@@ -68,46 +114,8 @@ int cmd_run(int argc, char **argv)
       cli_fail(cmd, c.ctx, vtg_context_last_error(c.ctx));
       goto done;
     }
-  for (int i = 1; i < argc; ++i) {
-    int r = cli_common_option(&c, cmd, argc, argv, &i);
-    if (r < 0) goto done;
-    if (r > 0) continue;
-    const run_input *in = run_input_by_flag(argv[i]);
-    if (in) {
-      const char *s = cli_string_arg(cmd, argc, argv, &i);
-      if (!s) goto done;
-      int rc = run_input_apply(c.params, in, s);
-      if (rc) {
-        if (in->unit != 0.0 && rc == VTG_E_PARSE) cli_usage_error(cmd, "option %s: '%s' is not a number", in->flag, s);
-        else cli_fail(cmd, c.ctx, rc);
-        goto done;
-      }
-    } else if (strcmp(argv[i], "--format") == 0) {
-      const char *s = cli_string_arg(cmd, argc, argv, &i);
-      if (!s) goto done;
-      if (strcmp(s, "csv") == 0) format = VTG_FORMAT_CSV;
-      else if (strcmp(s, "h5") == 0 || strcmp(s, "hdf5") == 0) format = VTG_FORMAT_HDF5;
-      else {
-        cli_error(cmd, "--format '%s': expected csv or h5", s);
-        goto done;
-      }
-    } else if (strcmp(argv[i], "--progress") == 0) {
-      want_progress = 1;
-    } else if (strcmp(argv[i], "--progress-interval") == 0) {
-      if (cli_double_arg(cmd, argc, argv, &i, &interval)) goto done;
-      if (!(interval > 0)) {
-        cli_error(cmd, "--progress-interval %g: expected seconds > 0", interval);
-        goto done;
-      }
-      want_progress = 1;
-    } else if (argv[i][0] == '-') {
-      cli_usage_error(cmd, "unknown option '%s' (see --help)", argv[i]);
-      goto done;
-    } else if (cli_load_case(&c, cmd, argv[i])) {
-      goto done;
-    }
-  }
-  if (cli_parse_only) goto done; /* the fuzz harness stops after the command line (cli.h) */
+  run_options opt = {VTG_FORMAT_CSV, 0, 10.0};
+  if (cli_parse_options(&c, cmd, argc, argv, option, &opt, CLI_CASE | CLI_PARSE_STOP)) goto done;
   char wheelset[32] = "";
   vtg_params_get_text(c.params, "wheelset.model", wheelset, sizeof wheelset, NULL);
   int rc = vtg_vehicle_run_create(c.ctx, c.params, &run);
@@ -115,12 +123,12 @@ int cmd_run(int argc, char **argv)
     cli_fail(cmd, c.ctx, rc);
     goto done;
   }
-  if (format == VTG_FORMAT_HDF5 && !vtg_output_has_hdf5()) {
+  if (opt.format == VTG_FORMAT_HDF5 && !vtg_output_has_hdf5()) {
     cli_error(cmd, "--format h5: this libvtgear was built without HDF5 (VTG_WITH_HDF5=OFF)");
     goto done;
   }
   cli_progress prog;
-  cli_progress_begin(&prog, cmd, c.quiet || c.json, want_progress, interval);
+  cli_progress_begin(&prog, cmd, c.quiet || c.json, opt.want_progress, opt.interval);
   rc = vtg_vehicle_run_execute(run, cli_progress_report, &prog);
   cli_progress_end(&prog);
   if (rc) {
@@ -128,21 +136,12 @@ int cmd_run(int argc, char **argv)
     goto done;
   }
   size_t rows = vtg_vehicle_run_rows(run);
-  if (c.out_dir && (cli_make_out_dir(&c, cmd) || run_output_write(cmd, c.out_dir, format, run, c.params, wheelset, &rows)))
+  if (c.out_dir && (cli_make_out_dir(&c, cmd) || run_output_write(cmd, c.out_dir, opt.format, run, c.params, wheelset, &rows)))
     goto done;
-  if (c.json) {
-    run_output_summary(stdout, run, c.params, wheelset);
-  } else if (!c.quiet) {
-    printf("motor car-track run (%s wheelsets)\n", wheelset);
-    for (size_t i = 0; i < vtg_vehicle_run_summary_count(); ++i) {
-      double v = NAN;
-      vtg_vehicle_run_summary(run, vtg_vehicle_run_summary_name(i), &v);
-      printf("  %-32s %.6g\n", vtg_vehicle_run_summary_name(i), v);
-    }
-    if (c.out_dir)
-      printf("wrote %s/summary.json and %s/channels.%s (%zu rows)\n", c.out_dir, c.out_dir,
-             format == VTG_FORMAT_HDF5 ? "h5" : "csv", rows);
-  }
+  cli_rows o;
+  run_output_rows(&o, run, c.params, wheelset);
+  if (c.json) cli_rows_print_json(&o);
+  else if (!c.quiet) print_table(&o, wheelset, c.out_dir, opt.format, rows);
   status = 0;
 done:
   vtg_vehicle_run_destroy(run);

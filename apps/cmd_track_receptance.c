@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
-#include "json.h"
+#include "rows.h"
 
 static void help(void)
 {
@@ -40,32 +40,57 @@ static int refine(vtg_track *t, double x, int dir, double lo, double hi, double 
   return rc;
 }
 
+typedef struct {
+  double fmin, fmax, points, slabs;
+} receptance_input;
+
+static int option(cli_common *c, const char *cmd, int argc, char **argv, int *i, void *user)
+{
+  (void)c;
+  receptance_input *in = user;
+  const char *a = argv[*i];
+  double *dst = strcmp(a, "--fmin") == 0     ? &in->fmin
+                : strcmp(a, "--fmax") == 0   ? &in->fmax
+                : strcmp(a, "--points") == 0 ? &in->points
+                : strcmp(a, "--slabs") == 0  ? &in->slabs
+                                             : NULL;
+  if (!dst) return 0;
+  return cli_double_arg(cmd, argc, argv, i, dst) ? -1 : 1;
+}
+
+/* The table view: the figures, then every n/40-th frequency of the four receptances (re, im of n each). */
+static void print_table(const cli_rows *o, const double *fr, const double *re, const double *im)
+{
+  const double fpp = cli_rows_value(o, "pinned_pinned_Hz"), f1 = cli_rows_value(o, "first_resonance_Hz");
+  const size_t n = (size_t)cli_rows_value(o, "frequencies");
+  printf("track receptance (m/N), window %g m, fastener spacing %g m: ", cli_rows_value(o, "window_length_m"),
+         cli_rows_value(o, "fastener_spacing_m"));
+  if (isfinite(fpp)) printf("pinned-pinned %.0f Hz, ", fpp);
+  else printf("no pinned-pinned estimate, ");
+  if (isfinite(f1)) printf("first resonance %.0f Hz\n", f1);
+  else printf("no resonance in the sweep\n");
+  printf("%10s %14s %14s %14s %14s\n", "f_Hz", "|vert fast|", "|vert mid|", "|lat fast|", "|lat mid|");
+  for (size_t i = 0; i < n; i += (n > 40 ? n / 40 : 1)) {
+    printf("%10.1f", fr[i]);
+    for (int p = 0; p < 4; ++p) printf(" %14.4e", hypot(re[p * n + i], im[p * n + i]));
+    printf("\n");
+  }
+}
+
 int cmd_track_receptance(int argc, char **argv)
 {
   cli_common c;
   const char *cmd = "track-receptance";
   if (cli_help_requested(argc, argv, help)) return 0;
   if (cli_begin(&c, cmd)) return 1;
-  double fmin = 20, fmax = 5000, npts = 150, slabs = 6;
   vtg_track *t = NULL;
   double *fr = NULL, *re = NULL, *im = NULL;
   FILE *f = NULL;
   vtg__afile fa;
   int rc = 1;
-  for (int i = 1; i < argc; ++i) {
-    int r = cli_common_option(&c, cmd, argc, argv, &i);
-    if (r < 0) goto done;
-    if (r > 0) continue;
-    const char *a = argv[i];
-    double *dst = strcmp(a, "--fmin") == 0 ? &fmin : strcmp(a, "--fmax") == 0 ? &fmax
-                  : strcmp(a, "--points") == 0 ? &npts : strcmp(a, "--slabs") == 0 ? &slabs : NULL;
-    if (dst) {
-      if (cli_double_arg(cmd, argc, argv, &i, dst)) goto done;
-    } else if (a[0] == '-') {
-      cli_usage_error(cmd, "unknown option '%s' (see --help)", a);
-      goto done;
-    } else if (cli_load_case(&c, cmd, a)) goto done;
-  }
+  receptance_input in = {20, 5000, 150, 6};
+  if (cli_parse_options(&c, cmd, argc, argv, option, &in, CLI_CASE)) goto done;
+  const double fmin = in.fmin, fmax = in.fmax, npts = in.points, slabs = in.slabs;
   if (!(fmin > 0 && fmax > fmin && fmax <= TR_FMAX_LIMIT)) {
     cli_error(cmd, "need 0 < --fmin < --fmax <= %g Hz (got %g, %g)", TR_FMAX_LIMIT, fmin, fmax);
     goto done;
@@ -144,31 +169,16 @@ int cmd_track_receptance(int argc, char **argv)
   }
   double L;
   vtg_track_info(t, "window_length_m", &L);
-  if (c.json) {
-    json_writer w;
-    json_begin(&w, stdout);
-    json_object_begin(&w);
-    json_kv_number(&w, "fastener_spacing_m", d);
-    json_kv_number_or_null(&w, "pinned_pinned_Hz", fpp); /* null: fewer vertical rail modes than fasteners */
-    json_kv_number_or_null(&w, "first_resonance_Hz", f1); /* null: no peak in the sweep */
-    json_kv_number(&w, "window_length_m", L);
-    json_kv_int(&w, "frequencies", (long long)n);
-    json_kv_number(&w, "static_vertical_fastener_m_per_N", re[0]);
-    json_object_end(&w);
-    json_end(&w);
-  } else if (!c.quiet) {
-    printf("track receptance (m/N), window %g m, fastener spacing %g m: ", L, d);
-    if (isfinite(fpp)) printf("pinned-pinned %.0f Hz, ", fpp);
-    else printf("no pinned-pinned estimate, ");
-    if (isfinite(f1)) printf("first resonance %.0f Hz\n", f1);
-    else printf("no resonance in the sweep\n");
-    printf("%10s %14s %14s %14s %14s\n", "f_Hz", "|vert fast|", "|vert mid|", "|lat fast|", "|lat mid|");
-    for (size_t i = 0; i < n; i += (n > 40 ? n / 40 : 1)) {
-      printf("%10.1f", fr[i]);
-      for (int p = 0; p < 4; ++p) printf(" %14.4e", hypot(re[p * n + i], im[p * n + i]));
-      printf("\n");
-    }
-  }
+  cli_rows o;
+  cli_rows_init(&o);
+  cli_rows_number(&o, "fastener_spacing_m", "m", d);
+  cli_rows_number_or_null(&o, "pinned_pinned_Hz", "Hz", fpp); /* null: fewer vertical rail modes than fasteners */
+  cli_rows_number_or_null(&o, "first_resonance_Hz", "Hz", f1); /* null: no peak in the sweep */
+  cli_rows_number(&o, "window_length_m", "m", L);
+  cli_rows_int(&o, "frequencies", (long long)n);
+  cli_rows_number(&o, "static_vertical_fastener_m_per_N", "m/N", re[0]);
+  if (c.json) cli_rows_print_json(&o);
+  else if (!c.quiet) print_table(&o, fr, re, im);
   rc = 0;
   goto done;
 fail_ctx:

@@ -1,7 +1,7 @@
-/* vtgear version [--json] */
+/* vtgear version [--json]. No case, parameters or output files: its own two options, not cli_parse_options. */
 #include <string.h>
 #include "cli.h"
-#include "json.h"
+#include "rows.h"
 
 int cmd_version(int argc, char **argv)
 {
@@ -14,20 +14,17 @@ int cmd_version(int argc, char **argv)
     if (strcmp(argv[i], "--json") == 0) json = 1;
     else return cli_usage_error("version", "unknown option '%s' (see --help)", argv[i]);
   }
-  if (json) {
-    json_writer w;
-    json_begin(&w, stdout);
-    json_object_begin(&w);
-    json_kv_string(&w, "version", vtg_version_string());
-    json_kv_int(&w, "abi_version", vtg_abi_version());
-    json_kv_string(&w, "build_id", vtg_build_id());
-    json_kv_int(&w, "hdf5", vtg_output_has_hdf5());
-    json_kv_string(&w, "blas", vtg_blas_provider());
-    json_object_end(&w);
-    json_end(&w);
-  } else {
-    printf("libvtgear %s (ABI %d)\nbuild: %s\nBLAS: %s\nHDF5 output: %s\n", vtg_version_string(), vtg_abi_version(),
-           vtg_build_id(), vtg_blas_provider(), vtg_output_has_hdf5() ? "yes" : "no");
-  }
+  cli_rows o;
+  cli_rows_init(&o);
+  cli_rows_text(&o, "version", vtg_version_string());
+  cli_rows_int(&o, "abi_version", vtg_abi_version());
+  cli_rows_text(&o, "build_id", vtg_build_id());
+  cli_rows_int(&o, "hdf5", vtg_output_has_hdf5());
+  cli_rows_text(&o, "blas", vtg_blas_provider());
+  if (json) cli_rows_print_json(&o);
+  else
+    printf("libvtgear %s (ABI %d)\nbuild: %s\nBLAS: %s\nHDF5 output: %s\n", cli_rows_str(&o, "version"),
+           (int)cli_rows_value(&o, "abi_version"), cli_rows_str(&o, "build_id"), cli_rows_str(&o, "blas"),
+           cli_rows_value(&o, "hdf5") != 0 ? "yes" : "no");
   return 0;
 }

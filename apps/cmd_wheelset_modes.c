@@ -2,7 +2,7 @@
 #include <math.h>
 #include <string.h>
 #include "cli.h"
-#include "json.h"
+#include "rows.h"
 
 static void help(void)
 {
@@ -15,6 +15,49 @@ static void help(void)
          "  --save FILE  also write the modes in the modal file format (docs/wheelset.md)\n");
 }
 
+static int option(cli_common *c, const char *cmd, int argc, char **argv, int *i, void *user)
+{
+  (void)c;
+  const char **save = user;
+  if (strcmp(argv[*i], "--save") != 0) return 0;
+  return (*save = cli_string_arg(cmd, argc, argv, i)) ? 1 : -1;
+}
+
+static void modes_json(json_writer *w, const void *user)
+{
+  const vtg_wheelset *ws = user;
+  json_array_begin(w);
+  for (size_t k = 0; k < vtg_wheelset_mode_count(ws); ++k) {
+    double f = 0;
+    vtg_wheelset_mode_frequency(ws, k, &f);
+    json_object_begin(w);
+    json_kv_int(w, "index", (long long)k + 1);
+    json_kv_number(w, "f_Hz", f);
+    json_kv_string(w, "type", vtg_wheelset_mode_type(ws, k));
+    json_kv_string(w, "dominant", vtg_wheelset_mode_description(ws, k));
+    json_object_end(w);
+  }
+  json_array_end(w);
+}
+
+static void print_table(const cli_rows *o, const vtg_wheelset *ws)
+{
+#define V(name) cli_rows_value(o, name)
+#define T(name) cli_rows_value_in(o, "table3", name)
+  printf("wheelset (%s): mass %.1f kg, Ixx %.1f, Iyy %.1f, Izz %.1f kg m^2 (paper Table 3: %.0f kg, %.0f, %.0f, %.0f)\n",
+         cli_rows_str(o, "model"), V("mass_kg"), V("Ixx_kg_m2"), V("Iyy_kg_m2"), V("Izz_kg_m2"), T("mass_kg"),
+         T("Ixx_kg_m2"), T("Iyy_kg_m2"), T("Izz_kg_m2"));
+  if (isfinite(V("y_com_m"))) printf("centre of mass at y = %+.4f m (toward the gear side when > 0)\n", V("y_com_m"));
+#undef V
+#undef T
+  printf("%4s %10s  %-12s %s\n", "mode", "f_Hz", "type", "dominant motion");
+  for (size_t k = 0; k < vtg_wheelset_mode_count(ws); ++k) {
+    double f = 0;
+    vtg_wheelset_mode_frequency(ws, k, &f);
+    printf("%4zu %10.2f  %-12s %s\n", k + 1, f, vtg_wheelset_mode_type(ws, k), vtg_wheelset_mode_description(ws, k));
+  }
+}
+
 int cmd_wheelset_modes(int argc, char **argv)
 {
   static const char *cmd = "wheelset-modes";
@@ -23,19 +66,7 @@ int cmd_wheelset_modes(int argc, char **argv)
   vtg_wheelset *ws = NULL;
   if (cli_help_requested(argc, argv, help)) return 0;
   if (cli_begin(&c, cmd)) return 1;
-  for (int i = 1; i < argc; ++i) {
-    int r = cli_common_option(&c, cmd, argc, argv, &i);
-    if (r < 0) goto fail;
-    if (r > 0) continue;
-    if (strcmp(argv[i], "--save") == 0) {
-      if (!(save = cli_string_arg(cmd, argc, argv, &i))) goto fail;
-    } else if (argv[i][0] == '-') {
-      cli_usage_error(cmd, "unknown option '%s' (see --help)", argv[i]);
-      goto fail;
-    } else if (cli_load_case(&c, cmd, argv[i])) goto fail;
-  }
-  if (cli_refuse_out(&c, cmd)) goto fail;
-  if (cli_parse_only) goto fail; /* the fuzz harness stops after the command line (cli.h) */
+  if (cli_parse_options(&c, cmd, argc, argv, option, &save, CLI_CASE | CLI_NO_OUT | CLI_PARSE_STOP)) goto fail;
   int rc = vtg_wheelset_create(c.ctx, c.params, &ws);
   if (rc) {
     cli_fail(cmd, c.ctx, rc);
@@ -51,50 +82,19 @@ int cmd_wheelset_modes(int argc, char **argv)
   vtg_params_get(c.params, "wheelset.inertia_xx", &t3[1]);
   vtg_params_get(c.params, "wheelset.inertia_yy", &t3[2]);
   vtg_params_get(c.params, "wheelset.inertia_zz", &t3[3]);
-  size_t nm = vtg_wheelset_mode_count(ws);
-  if (c.json) {
-    json_writer w;
-    json_begin(&w, stdout);
-    json_object_begin(&w);
-    json_kv_string(&w, "model", vtg_wheelset_is_rigid(ws) ? "rigid" : "flexible");
-    json_kv_number(&w, "mass_kg", mp[0]);
-    json_kv_number(&w, "Ixx_kg_m2", mp[1]);
-    json_kv_number(&w, "Iyy_kg_m2", mp[2]);
-    json_kv_number(&w, "Izz_kg_m2", mp[3]);
-    json_kv_number_or_null(&w, "y_com_m", mp[4]); /* null: a modes file gives no centre of mass */
-    json_key(&w, "table3");
-    json_object_begin(&w);
-    json_kv_number(&w, "mass_kg", t3[0]);
-    json_kv_number(&w, "Ixx_kg_m2", t3[1]);
-    json_kv_number(&w, "Iyy_kg_m2", t3[2]);
-    json_kv_number(&w, "Izz_kg_m2", t3[3]);
-    json_object_end(&w);
-    json_key(&w, "modes");
-    json_array_begin(&w);
-    for (size_t k = 0; k < nm; ++k) {
-      double f = 0;
-      vtg_wheelset_mode_frequency(ws, k, &f);
-      json_object_begin(&w);
-      json_kv_int(&w, "index", (long long)k + 1);
-      json_kv_number(&w, "f_Hz", f);
-      json_kv_string(&w, "type", vtg_wheelset_mode_type(ws, k));
-      json_kv_string(&w, "dominant", vtg_wheelset_mode_description(ws, k));
-      json_object_end(&w);
-    }
-    json_array_end(&w);
-    json_object_end(&w);
-    json_end(&w);
-  } else if (!c.quiet) {
-    printf("wheelset (%s): mass %.1f kg, Ixx %.1f, Iyy %.1f, Izz %.1f kg m^2 (paper Table 3: %.0f kg, %.0f, %.0f, %.0f)\n",
-           vtg_wheelset_is_rigid(ws) ? "rigid" : "flexible", mp[0], mp[1], mp[2], mp[3], t3[0], t3[1], t3[2], t3[3]);
-    if (isfinite(mp[4])) printf("centre of mass at y = %+.4f m (toward the gear side when > 0)\n", mp[4]);
-    printf("%4s %10s  %-12s %s\n", "mode", "f_Hz", "type", "dominant motion");
-    for (size_t k = 0; k < nm; ++k) {
-      double f = 0;
-      vtg_wheelset_mode_frequency(ws, k, &f);
-      printf("%4zu %10.2f  %-12s %s\n", k + 1, f, vtg_wheelset_mode_type(ws, k), vtg_wheelset_mode_description(ws, k));
-    }
-  }
+  static const char *const mass_name[4] = {"mass_kg", "Ixx_kg_m2", "Iyy_kg_m2", "Izz_kg_m2"};
+  static const char *const mass_unit[4] = {"kg", "kg m^2", "kg m^2", "kg m^2"};
+  cli_rows o;
+  cli_rows_init(&o);
+  cli_rows_text(&o, "model", vtg_wheelset_is_rigid(ws) ? "rigid" : "flexible");
+  for (int k = 0; k < 4; ++k) cli_rows_number(&o, mass_name[k], mass_unit[k], mp[k]);
+  cli_rows_number_or_null(&o, "y_com_m", "m", mp[4]); /* null: a modes file gives no centre of mass */
+  cli_rows_group(&o, "table3");
+  for (int k = 0; k < 4; ++k) cli_rows_number(&o, mass_name[k], mass_unit[k], t3[k]);
+  cli_rows_group(&o, NULL);
+  cli_rows_json_fn(&o, "modes", modes_json, ws);
+  if (c.json) cli_rows_print_json(&o);
+  else if (!c.quiet) print_table(&o, ws);
   vtg_wheelset_destroy(ws);
   cli_end(&c);
   return 0;

@@ -29,11 +29,16 @@ const char *cli_command_line(void) { return command_line; }
 
 void json_provenance(json_writer *w, const vtg_params *params)
 {
+  json_key(w, "provenance");
+  json_provenance_value(w, params);
+}
+
+void json_provenance_value(json_writer *w, const vtg_params *params)
+{
   char text[4096] = "", date[32] = "";
   time_t now = time(NULL);
   struct tm tm;
   if (gmtime_r(&now, &tm)) strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  json_key(w, "provenance");
   json_object_begin(w);
   json_kv_string(w, "vtgear_version", vtg_version_string());
   json_kv_int(w, "abi_version", vtg_abi_version());

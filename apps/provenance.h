@@ -14,5 +14,7 @@ const char *cli_command_line(void);
 /* key "provenance": {vtgear_version, abi_version, build_id, case_name, command_line, date_utc,
  * parameters: {key: value}} (numbers for real and integer keys, strings otherwise). */
 void json_provenance(json_writer *w, const vtg_params *params);
+/* The same object without its key (a value of a result row, apps/rows.h). */
+void json_provenance_value(json_writer *w, const vtg_params *params);
 
 #endif

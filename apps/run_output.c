@@ -4,25 +4,31 @@
 #include <string.h>
 #include "cli.h"
 #include "json.h"
+#include "rows.h"
 #include "provenance.h"
 #include "run_case.h"
 #include "run_output.h"
 
-int run_output_summary(FILE *f, const vtg_vehicle_run *run, const vtg_params *params, const char *wheelset)
+static void provenance_json(json_writer *w, const void *params) { json_provenance_value(w, params); }
+
+void run_output_rows(cli_rows *o, const vtg_vehicle_run *run, const vtg_params *params, const char *wheelset)
 {
-  json_writer w;
-  json_begin(&w, f);
-  json_object_begin(&w);
+  cli_rows_init(o);
   for (size_t i = 0; i < vtg_vehicle_run_summary_count(); ++i) {
     double v = NAN;
-    vtg_vehicle_run_summary(run, vtg_vehicle_run_summary_name(i), &v);
-    json_kv_number(&w, vtg_vehicle_run_summary_name(i), v);
-    if (i == 0) json_kv_string(&w, "wheelset", wheelset);
+    const char *name = vtg_vehicle_run_summary_name(i);
+    vtg_vehicle_run_summary(run, name, &v);
+    cli_rows_number(o, name, "", v); /* the unit is the suffix of the name */
+    if (i == 0) cli_rows_text(o, "wheelset", wheelset);
   }
-  json_provenance(&w, params);
-  json_object_end(&w);
-  json_end(&w);
-  return ferror(f) ? -1 : 0;
+  cli_rows_json_fn(o, "provenance", provenance_json, params);
+}
+
+int run_output_summary(FILE *f, const vtg_vehicle_run *run, const vtg_params *params, const char *wheelset)
+{
+  cli_rows o;
+  run_output_rows(&o, run, params, wheelset);
+  return cli_rows_json_file(&o, f);
 }
 
 typedef struct {

@@ -5,8 +5,13 @@
 
 #include <stdio.h>
 #include "vtgear/vtgear.h"
+#include "rows.h"
 
-/* The summary object (every figure, "wheelset", "provenance") as one JSON line on f; 0, or -1 on a write error. */
+/* The result rows of a run: every summary figure (vtg_vehicle_run_summary_name order), "wheelset" after the first,
+ * "provenance" (JSON only). */
+void run_output_rows(cli_rows *o, const vtg_vehicle_run *run, const vtg_params *params, const char *wheelset);
+
+/* The summary object (the rows above) as one JSON line on f; 0, or -1 on a write error. */
 int run_output_summary(FILE *f, const vtg_vehicle_run *run, const vtg_params *params, const char *wheelset);
 
 /* DIR/summary.json and DIR/channels.<csv|h5> (format VTG_FORMAT_CSV or VTG_FORMAT_HDF5). The time column t
