@@ -108,6 +108,93 @@ void vtg_vehicle_run_destroy(vtg_vehicle_run *r)
   vtg__free(r);
 }
 
+/* Mass, inertias and the CG offset of the wheelsets from the wheelset model, for both wheelset models
+ * (wheelset.mass_properties: the FE model with its lumped parts, or the paper's Table 3), so rigid and flexible runs
+ * are like for like; a flexible model is kept in r->flex (its modes enter the car). */
+static int wheelset_inputs(vtg_vehicle_run *r, int flexible, vtg__vehicle_static_inputs *in, double inertia[3],
+                           double *iyy)
+{
+  vtg_context *ctx = r->ctx;
+  const vtg_params *p = r->params;
+  int rc;
+  double mprop[4], pl[3], pr[3];
+  vtg_wheelset *ws = NULL;
+  if ((rc = vtg_wheelset_create(ctx, p, &ws)) || (rc = vtg_wheelset_mass_properties(ws, mprop)) ||
+      (rc = vtg_wheelset_point_position(ws, VTG_WHEELSET_CONTACT_LEFT, pl)) ||
+      (rc = vtg_wheelset_point_position(ws, VTG_WHEELSET_CONTACT_RIGHT, pr))) {
+    vtg_wheelset_destroy(ws);
+    return rc;
+  }
+  in->wheelset_mass = mprop[0];
+  in->wheelset_cg_y = -0.5 * (pl[1] + pr[1]); /* the contact circles lie symmetric about the geometric centre */
+  for (int k = 0; k < 3; ++k) inertia[k] = mprop[1 + k];
+  *iyy = mprop[2];
+  if (flexible) {
+    r->flex = ws;
+    in->flex = r->flex;
+  } else
+    vtg_wheelset_destroy(ws);
+  return VTG_OK;
+}
+
+/* Angular accelerations of the gear seat and the wheels of a flexible wheelset: rows of the wheelset model . qdd,
+ * and the channels of each recorded wheelset's own coordinates. */
+static int flex_rows(vtg_vehicle_run *r)
+{
+  static const char *func = "vtg_vehicle_run_create";
+  vtg_context *ctx = r->ctx;
+  int rc;
+  r->nflex = vtg_wheelset_dof_count(r->flex);
+  r->fch = vtg__calloc(ctx, r->nws * r->nflex, sizeof *r->fch);
+  r->frow = vtg__calloc(ctx, (3 + r->nws) * r->nflex, sizeof *r->frow);
+  if (!r->fch || !r->frow) return VTG_E_NOMEM;
+  r->fbuf = r->frow + 3 * r->nflex;
+  static const int pts[3] = {VTG_WHEELSET_GEAR, VTG_WHEELSET_CONTACT_LEFT, VTG_WHEELSET_CONTACT_RIGHT};
+  for (int k = 0; k < 3; ++k)
+    if ((rc = vtg_wheelset_point_row(r->flex, pts[k], 4, r->frow + (size_t)k * r->nflex, r->nflex))) return rc;
+  for (size_t w = 0; w < r->nws; ++w) /* the same modal rows with wheelset j's own coordinates */
+    for (size_t k = 0; k < r->nflex; ++k) {
+      char nm[96], own[16];
+      const char *dof = vtg_system_dof_name(r->sys, r->car.wheelset[r->ws[w]] + k);
+      const int len = snprintf(own, sizeof own, "wheelset%d.", r->ws[w] + 1);
+      if (!dof || strncmp(dof, own, (size_t)len)) /* the body's coordinates, then its modal block (assembly.c) */
+        return vtg__fail(ctx, VTG_E_STATE, "%s: coordinate %zu of wheelset %d is '%s'", func, k, r->ws[w] + 1,
+                         dof ? dof : "(none)");
+      snprintf(nm, sizeof nm, "%s.acc", dof);
+      if ((rc = vtg_system_find_channel(r->sys, nm, &r->fch[w * r->nflex + k]))) return rc;
+    }
+  return VTG_OK;
+}
+
+/* The static start: the track deflected, every body lowered onto it, the mesh at its static deflection. */
+static int static_start(vtg_vehicle_run *r)
+{
+  vtg_context *ctx = r->ctx;
+  int rc;
+  const size_t n = vtg_system_dof_count(r->sys);
+  double *q = vtg__calloc(ctx, n, sizeof *q);
+  if (!q) return VTG_E_NOMEM;
+  double dz = 0.0;
+  if (r->slab) {
+    if ((rc = vtg__vehicle_slab_track_start(r->slab, &r->car, ctx, q, n))) {
+      vtg__free(q);
+      return rc;
+    }
+    dz = r->slab->z_contact + r->slab->z_rail_static;
+  } else {
+    dz = r->rigid->z_static;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const char *name = vtg_system_dof_name(r->sys, i);
+    size_t len = strlen(name);
+    if (strncmp(name, "track.", 6) && len > 2 && strcmp(name + len - 2, ".z") == 0) q[i] = dz;
+  }
+  vtg__vehicle_transmission_start(r->tr, q, n);
+  rc = vtg_system_set_state(r->sys, 0.0, q, NULL);
+  vtg__free(q);
+  return rc;
+}
+
 int vtg_vehicle_run_create(vtg_context *ctx, const vtg_params *params, vtg_vehicle_run **out)
 {
   static const char *func = "vtg_vehicle_run_create";
@@ -153,26 +240,7 @@ int vtg_vehicle_run_create(vtg_context *ctx, const vtg_params *params, vtg_vehic
   if ((rc = vtg__param_get(p, "wheelset.contact.semi_span", &semi))) goto fail;
   vtg__vehicle_static_inputs in = {0, 0, mp, centre, poff, gy, semi, NULL};
   double inertia[3] = {0, 0, 0};
-  { /* both wheelset models take mass, inertias and the CG offset from the wheelset model (wheelset.mass_properties:
-     * the FE model with its lumped parts, or the paper's Table 3), so rigid and flexible runs are like for like */
-    double mprop[4], pl[3], pr[3];
-    vtg_wheelset *ws = NULL;
-    if ((rc = vtg_wheelset_create(ctx, p, &ws)) || (rc = vtg_wheelset_mass_properties(ws, mprop)) ||
-        (rc = vtg_wheelset_point_position(ws, VTG_WHEELSET_CONTACT_LEFT, pl)) ||
-        (rc = vtg_wheelset_point_position(ws, VTG_WHEELSET_CONTACT_RIGHT, pr))) {
-      vtg_wheelset_destroy(ws);
-      goto fail;
-    }
-    in.wheelset_mass = mprop[0];
-    in.wheelset_cg_y = -0.5 * (pl[1] + pr[1]); /* the contact circles lie symmetric about the geometric centre */
-    for (int k = 0; k < 3; ++k) inertia[k] = mprop[1 + k];
-    iyy = mprop[2];
-    if (wsmodel == 0.0) { /* choice 0 = flexible: the model's modes enter the car */
-      r->flex = ws;
-      in.flex = r->flex;
-    } else
-      vtg_wheelset_destroy(ws);
-  }
+  if ((rc = wheelset_inputs(r, wsmodel == 0.0 /* choice 0 = flexible */, &in, inertia, &iyy))) goto fail;
   if ((rc = vtg_system_builder_create(ctx, p, &b))) goto fail;
   if ((rc = vtg__vehicle_add_car(ctx, p, b, &in, r0, inertia, 1, &r->car))) goto fail;
   if (r->flex && (rc = vtg__vehicle_add_flex_rotors(ctx, b, &r->car, r->speed / r0, &r->rotors))) goto fail;
@@ -186,58 +254,8 @@ int vtg_vehicle_run_create(vtg_context *ctx, const vtg_params *params, vtg_vehic
   b = NULL;
   if (r->slab && (rc = vtg__vehicle_slab_track_bind(r->slab, r->sys))) goto fail;
   if ((rc = cols_build(r))) goto fail;
-  if (r->flex) { /* angular accelerations of the gear seat and the wheels: rows of the wheelset model . qdd */
-    r->nflex = vtg_wheelset_dof_count(r->flex);
-    r->fch = vtg__calloc(ctx, r->nws * r->nflex, sizeof *r->fch);
-    r->frow = vtg__calloc(ctx, (3 + r->nws) * r->nflex, sizeof *r->frow);
-    if (!r->fch || !r->frow) {
-      rc = VTG_E_NOMEM;
-      goto fail;
-    }
-    r->fbuf = r->frow + 3 * r->nflex;
-    static const int pts[3] = {VTG_WHEELSET_GEAR, VTG_WHEELSET_CONTACT_LEFT, VTG_WHEELSET_CONTACT_RIGHT};
-    for (int k = 0; k < 3; ++k)
-      if ((rc = vtg_wheelset_point_row(r->flex, pts[k], 4, r->frow + (size_t)k * r->nflex, r->nflex))) goto fail;
-    for (size_t w = 0; w < r->nws; ++w) /* the same modal rows with wheelset j's own coordinates */
-      for (size_t k = 0; k < r->nflex; ++k) {
-        char nm[96], own[16];
-        const char *dof = vtg_system_dof_name(r->sys, r->car.wheelset[r->ws[w]] + k);
-        const int len = snprintf(own, sizeof own, "wheelset%d.", r->ws[w] + 1);
-        if (!dof || strncmp(dof, own, (size_t)len)) { /* the body's coordinates, then its modal block (assembly.c) */
-          rc = vtg__fail(ctx, VTG_E_STATE, "%s: coordinate %zu of wheelset %d is '%s'", func, k, r->ws[w] + 1,
-                         dof ? dof : "(none)");
-          goto fail;
-        }
-        snprintf(nm, sizeof nm, "%s.acc", dof);
-        if ((rc = vtg_system_find_channel(r->sys, nm, &r->fch[w * r->nflex + k]))) goto fail;
-      }
-  }
-  /* static start: the track deflected, every body lowered onto it, the mesh at its static deflection */
-  const size_t n = vtg_system_dof_count(r->sys);
-  double *q = vtg__calloc(ctx, n, sizeof *q);
-  if (!q) {
-    rc = VTG_E_NOMEM;
-    goto fail;
-  }
-  double dz = 0.0;
-  if (r->slab) {
-    if ((rc = vtg__vehicle_slab_track_start(r->slab, &r->car, ctx, q, n))) {
-      vtg__free(q);
-      goto fail;
-    }
-    dz = r->slab->z_contact + r->slab->z_rail_static;
-  } else {
-    dz = r->rigid->z_static;
-  }
-  for (size_t i = 0; i < n; ++i) {
-    const char *name = vtg_system_dof_name(r->sys, i);
-    size_t len = strlen(name);
-    if (strncmp(name, "track.", 6) && len > 2 && strcmp(name + len - 2, ".z") == 0) q[i] = dz;
-  }
-  vtg__vehicle_transmission_start(r->tr, q, n);
-  rc = vtg_system_set_state(r->sys, 0.0, q, NULL);
-  vtg__free(q);
-  if (rc) goto fail;
+  if (r->flex && (rc = flex_rows(r))) goto fail;
+  if ((rc = static_start(r))) goto fail;
   if (r->slab) { /* creep-damping step limit; vehicle.run.dt_policy = creep_limit may lower dt (docs/timestep.md) */
     double dt_use = r->dt;
     if ((rc = vtg__vehicle_slab_creep_check(r->slab, &r->car, r->sys, p, &dt_use))) goto fail;
