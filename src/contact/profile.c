@@ -11,6 +11,7 @@
 #include <gsl/gsl_bspline.h>
 #include <gsl/gsl_errno.h>
 #include "core/internal.h"
+#include "core/numerics.h"
 #include "params/param_def.h"
 #include "contact/contact_internal.h"
 
@@ -117,40 +118,6 @@ vtg_profile *vtg__profile_clone(vtg_context *ctx, const vtg_profile *s)
   return p;
 }
 
-/* ---- banded Cholesky (bandwidth w: A[i][j] nonzero for |i-j| < w), row-major band storage
- * band[i*w + d] = A[i][i-d], d = 0..w-1. */
-static int band_cholesky_solve(double *band, size_t n, size_t w, double *rhs)
-{
-  for (size_t i = 0; i < n; ++i) {
-    for (size_t d = w; d-- > 0;) {
-      if (d > i) continue;
-      size_t j = i - d; /* L[i][j] */
-      double s = band[i * w + d];
-      for (size_t k = (i >= w - 1 ? i - (w - 1) : 0); k < j; ++k) {
-        if (j - k >= w) continue;
-        s -= band[i * w + (i - k)] * band[j * w + (j - k)];
-      }
-      if (d == 0) {
-        if (!(s > 0.0)) return VTG_E_NUMERIC;
-        band[i * w] = sqrt(s);
-      } else {
-        band[i * w + d] = s / band[j * w];
-      }
-    }
-  }
-  for (size_t i = 0; i < n; ++i) { /* L y = b */
-    double s = rhs[i];
-    for (size_t d = 1; d < w && d <= i; ++d) s -= band[i * w + d] * rhs[i - d];
-    rhs[i] = s / band[i * w];
-  }
-  for (size_t i = n; i-- > 0;) { /* L^T x = y */
-    double s = rhs[i];
-    for (size_t d = 1; d < w && i + d < n; ++d) s -= band[(i + d) * w + d] * rhs[i + d];
-    rhs[i] = s / band[i * w];
-  }
-  return VTG_OK;
-}
-
 /* Fit (y, z) (sorted, metres) with a cubic B-spline of uniform knots and fill the profile's grid. */
 static int fit_and_sample(vtg_context *ctx, vtg_profile *p, const double *y, const double *z, size_t n,
                           double knot, double step)
@@ -186,8 +153,10 @@ static int fit_and_sample(vtg_context *ctx, vtg_profile *p, const double *y, con
   double tr = 0.0;
   for (size_t r = 0; r < nc; ++r) tr += band[r * 4];
   for (size_t r = 0; r < nc; ++r) band[r * 4] += 1e-10 * tr / (double)nc;
-  if (band_cholesky_solve(band, nc, 4, rhs)) {
-    rc = vtg__fail(ctx, VTG_E_NUMERIC, "%s: least-squares B-spline fit is singular", fn);
+  /* the normal equations B^T B c = B^T z: symmetric positive definite, 3 sub-diagonals (cubic B-splines) */
+  int brc = vtg__band_spd_solve(ctx, band, nc, 4, rhs);
+  if (brc) {
+    rc = brc == VTG_E_NOMEM ? brc : vtg__fail(ctx, VTG_E_NUMERIC, "%s: least-squares B-spline fit is singular", fn);
     goto done;
   }
   p->y0 = ya;
