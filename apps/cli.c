@@ -223,6 +223,14 @@ FILE *cli_open_out(cli_common *c, const char *cmd, const char *name, vtg__afile 
   return a->f;
 }
 
+FILE *cli_open_table(cli_common *c, const char *cmd, const char *name, const char *header, vtg__afile *a)
+{
+  if (cli_make_out_dir(c, cmd)) return NULL;
+  FILE *f = cli_open_out(c, cmd, name, a);
+  if (f) fprintf(f, "%s\n", header);
+  return f;
+}
+
 int cli_close_out(const char *cmd, vtg__afile *a)
 {
   int err = vtg__afile_commit(a);

@@ -86,6 +86,9 @@ FILE *cli_open_out(cli_common *c, const char *cmd, const char *name, vtg__afile 
 /* Flush, check and close the file of cli_open_out, then put it in place; on a failed write reports
  * "cannot write 'DIR/name' (reason)", removes the temporary file and returns 1; else 0. */
 int cli_close_out(const char *cmd, vtg__afile *a);
+/* The output directory made (cli_make_out_dir), DIR/name opened (cli_open_out) and its header line written (header
+ * without the newline); NULL after the error was reported. */
+FILE *cli_open_table(cli_common *c, const char *cmd, const char *name, const char *header, vtg__afile *a);
 /* Drop a file of cli_open_out after an error (nothing is left behind); safe when never opened. */
 void cli_abort_out(vtg__afile *a);
 /* Check an integer option: v a whole number in [lo, hi]; reports and returns -1 otherwise. */

@@ -70,11 +70,12 @@ static int option(cli_common *c, const char *cmd, int argc, char **argv, int *i,
 static int write_table(cli_common *c, const char *cmd, vtg_contact_geometry *g, double ymax, size_t *rows)
 {
   vtg__afile fa;
-  if (cli_make_out_dir(c, cmd)) return 1;
-  FILE *f = cli_open_out(c, cmd, "contact_geometry.csv", &fa);
+  FILE *f = cli_open_table(c, cmd, "contact_geometry.csv",
+                           "y_m,r_left_m,r_right_m,delta_r_m,angle_left_rad,angle_right_rad,roll_rad,"
+                           "wheel_curv_left_1pm,wheel_curv_right_1pm,rail_curv_left_1pm,rail_curv_right_1pm,"
+                           "wheel_s_left_m,wheel_s_right_m",
+                           &fa);
   if (!f) return 1;
-  fprintf(f, "y_m,r_left_m,r_right_m,delta_r_m,angle_left_rad,angle_right_rad,roll_rad,wheel_curv_left_1pm,"
-             "wheel_curv_right_1pm,rail_curv_left_1pm,rail_curv_right_1pm,wheel_s_left_m,wheel_s_right_m\n");
   double step = 1e-4;
   long n = (long)floor(ymax / step + 0.5);
   for (long k = -n; k <= n; ++k) {

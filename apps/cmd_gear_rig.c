@@ -197,41 +197,63 @@ static void operating_rows(cli_rows *o, const vtg_params *params, const vtg_gear
   cli_rows_int(o, "rows", (long long)rows);
 }
 
+enum { MEAN, RMS, AC, MAX, MIN, ABS_MAX };
+
+static double figure(const channel_stats *c, int which)
+{
+  switch (which) {
+  case MEAN: return c->mean;
+  case RMS: return c->rms;
+  case AC: return c->ac;
+  case MAX: return c->max;
+  case MIN: return c->min;
+  default: return fmax(fabs(c->max), fabs(c->min));
+  }
+}
+
 /* Channel statistics and the DMF amplitudes at the mesh frequency and its sidebands (null: 8 samples or fewer). */
 static void channel_rows(cli_rows *o, const double *data, size_t rows, double fs)
 {
-  const channel_stats d = stats(data, VTG_GEAR_RIG_DMF, rows), t = stats(data, VTG_GEAR_RIG_DTE, rows);
-  const channel_stats p = stats(data, VTG_GEAR_RIG_PINION_ACC, rows), g = stats(data, VTG_GEAR_RIG_GEAR_ACC, rows);
-  cli_rows_number(o, "dmf_mean_N", "N", d.mean);
-  cli_rows_number(o, "dmf_rms_N", "N", d.rms);
-  cli_rows_number(o, "dmf_ac_rms_N", "N", d.ac);
-  cli_rows_number(o, "dmf_max_N", "N", d.max);
-  cli_rows_number(o, "dmf_min_N", "N", d.min);
-  cli_rows_number(o, "dte_mean_m", "m", t.mean);
-  cli_rows_number(o, "dte_ac_rms_m", "m", t.ac);
-  cli_rows_number(o, "pinion_ang_acc_rms_rad_s2", "rad/s^2", p.rms);
-  cli_rows_number(o, "pinion_ang_acc_max_rad_s2", "rad/s^2", fmax(fabs(p.max), fabs(p.min)));
-  cli_rows_number(o, "gear_ang_acc_rms_rad_s2", "rad/s^2", g.rms);
-  cli_rows_number(o, "gear_ang_acc_max_rad_s2", "rad/s^2", fmax(fabs(g.max), fabs(g.min)));
-  /* the table's channel lines: mean, rms, highest and lowest value */
-  cli_rows_table_only(o, "dte_rms_m", "m", t.rms);
-  cli_rows_table_only(o, "dte_high_m", "m", t.max);
-  cli_rows_table_only(o, "dte_low_m", "m", t.min);
-  cli_rows_table_only(o, "pinion_ang_acc_mean_rad_s2", "rad/s^2", p.mean);
-  cli_rows_table_only(o, "pinion_ang_acc_high_rad_s2", "rad/s^2", p.max);
-  cli_rows_table_only(o, "pinion_ang_acc_low_rad_s2", "rad/s^2", p.min);
-  cli_rows_table_only(o, "gear_ang_acc_mean_rad_s2", "rad/s^2", g.mean);
-  cli_rows_table_only(o, "gear_ang_acc_high_rad_s2", "rad/s^2", g.max);
-  cli_rows_table_only(o, "gear_ang_acc_low_rad_s2", "rad/s^2", g.min);
+  static const int chan[4] = {VTG_GEAR_RIG_DMF, VTG_GEAR_RIG_DTE, VTG_GEAR_RIG_PINION_ACC, VTG_GEAR_RIG_GEAR_ACC};
+  static const struct {
+    const char *name, *unit;
+    int chan, which, json; /* json 0: the table's channel lines only (mean, rms, highest, lowest value) */
+  } R[] = {{"dmf_mean_N", "N", 0, MEAN, 1},
+           {"dmf_rms_N", "N", 0, RMS, 1},
+           {"dmf_ac_rms_N", "N", 0, AC, 1},
+           {"dmf_max_N", "N", 0, MAX, 1},
+           {"dmf_min_N", "N", 0, MIN, 1},
+           {"dte_mean_m", "m", 1, MEAN, 1},
+           {"dte_ac_rms_m", "m", 1, AC, 1},
+           {"pinion_ang_acc_rms_rad_s2", "rad/s^2", 2, RMS, 1},
+           {"pinion_ang_acc_max_rad_s2", "rad/s^2", 2, ABS_MAX, 1},
+           {"gear_ang_acc_rms_rad_s2", "rad/s^2", 3, RMS, 1},
+           {"gear_ang_acc_max_rad_s2", "rad/s^2", 3, ABS_MAX, 1},
+           {"dte_rms_m", "m", 1, RMS, 0},
+           {"dte_high_m", "m", 1, MAX, 0},
+           {"dte_low_m", "m", 1, MIN, 0},
+           {"pinion_ang_acc_mean_rad_s2", "rad/s^2", 2, MEAN, 0},
+           {"pinion_ang_acc_high_rad_s2", "rad/s^2", 2, MAX, 0},
+           {"pinion_ang_acc_low_rad_s2", "rad/s^2", 2, MIN, 0},
+           {"gear_ang_acc_mean_rad_s2", "rad/s^2", 3, MEAN, 0},
+           {"gear_ang_acc_high_rad_s2", "rad/s^2", 3, MAX, 0},
+           {"gear_ang_acc_low_rad_s2", "rad/s^2", 3, MIN, 0}};
+  channel_stats st[4];
+  for (int k = 0; k < 4; ++k) st[k] = stats(data, (size_t)chan[k], rows);
+  for (size_t k = 0; k < sizeof R / sizeof R[0]; ++k) {
+    const double v = figure(&st[R[k].chan], R[k].which);
+    if (R[k].json) cli_rows_number(o, R[k].name, R[k].unit, v);
+    else cli_rows_table_only(o, R[k].name, R[k].unit, v);
+  }
   const double fm = cli_rows_value(o, "mesh_frequency_Hz"), fp = cli_rows_value(o, "pinion_rotation_frequency_Hz");
   const double fg = cli_rows_value(o, "gear_rotation_frequency_Hz");
   static const char *const name[6] = {"dmf_amp_fm_N", "dmf_amp_fm_plus_fpinion_N", "dmf_amp_fm_minus_fpinion_N",
                                       "dmf_amp_fm_plus_fgear_N", "dmf_amp_fm_minus_fgear_N", "dmf_amp_fpinion_N"};
   const double at[6] = {fm, fm + fp, fm - fp, fm + fg, fm - fg, fp};
+  const double *dmf = data + VTG_GEAR_RIG_DMF;
   for (int k = 0; k < 6; ++k)
     cli_rows_number_or_null(o, name[k], "N",
-                            rows > 8 ? peak_near(data + VTG_GEAR_RIG_DMF, VTG_GEAR_RIG_NCHAN, rows, fs, at[k], 2, d.mean)
-                                     : NAN);
+                            rows > 8 ? peak_near(dmf, VTG_GEAR_RIG_NCHAN, rows, fs, at[k], 2, st[0].mean) : NAN);
 }
 
 static void print_channel(const cli_rows *o, const char *label, const char *mean, const char *rms, const char *hi,

@@ -116,11 +116,10 @@ int cmd_mesh_stiffness(int argc, char **argv)
     goto fail;
   }
   if (c.out_dir) {
-    if (cli_make_out_dir(&c, cmd)) goto fail;
     vtg__afile fa;
-    FILE *f = cli_open_out(&c, cmd, "mesh_stiffness.csv", &fa);
+    FILE *f = cli_open_table(&c, cmd, "mesh_stiffness.csv",
+                             "angle_rad,mesh_cycle_fraction,stiffness_N_per_m,pairs_mid_face,contact_length_m", &fa);
     if (!f) goto fail;
-    fprintf(f, "angle_rad,mesh_cycle_fraction,stiffness_N_per_m,pairs_mid_face,contact_length_m\n");
     for (size_t i = 0; i < n; ++i) {
       size_t pairs = 0;
       double len = 0;
@@ -128,10 +127,11 @@ int cmd_mesh_stiffness(int argc, char **argv)
       fprintf(f, "%.10g,%.8f,%.8g,%zu,%.8g\n", ang[i], (double)i / (double)n, k[i], pairs, len);
     }
     if (cli_close_out(cmd, &fa)) goto fail;
-    f = cli_open_out(&c, cmd, "tooth_pair.csv", &fa);
+    f = cli_open_table(&c, cmd, "tooth_pair.csv",
+                       "s_m,k_pair_N_per_m_per_m,c_hertz,c_bending_pinion,c_shear_pinion,c_axial_pinion,"
+                       "c_fillet_pinion,c_bending_wheel,c_shear_wheel,c_axial_wheel,c_fillet_wheel",
+                       &fa);
     if (!f) goto fail;
-    fprintf(f, "s_m,k_pair_N_per_m_per_m,c_hertz,c_bending_pinion,c_shear_pinion,c_axial_pinion,c_fillet_pinion,"
-               "c_bending_wheel,c_shear_wheel,c_axial_wheel,c_fillet_wheel\n");
     double ga = 0;
     vtg_gear_pair_get(pair, "length_of_contact", &ga);
     for (int i = 0; i <= 100; ++i) {

@@ -56,7 +56,8 @@ static int option(cli_common *c, const char *cmd, int argc, char **argv, int *i,
     const char *s = cli_string_arg(cmd, argc, argv, i);
     if (!s) return -1;
     int rc = run_input_apply(c->params, in, s);
-    if (rc && in->unit != 0.0 && rc == VTG_E_PARSE) cli_usage_error(cmd, "option %s: '%s' is not a number", in->flag, s);
+    if (rc && in->unit != 0.0 && rc == VTG_E_PARSE)
+      cli_usage_error(cmd, "option %s: '%s' is not a number", in->flag, s);
     else if (rc) cli_fail(cmd, c->ctx, rc);
     return rc ? -1 : 1;
   }
@@ -136,7 +137,8 @@ int cmd_run(int argc, char **argv)
     goto done;
   }
   size_t rows = vtg_vehicle_run_rows(run);
-  if (c.out_dir && (cli_make_out_dir(&c, cmd) || run_output_write(cmd, c.out_dir, opt.format, run, c.params, wheelset, &rows)))
+  if (c.out_dir && (cli_make_out_dir(&c, cmd) ||
+                    run_output_write(cmd, c.out_dir, opt.format, run, c.params, wheelset, &rows)))
     goto done;
   cli_rows o;
   run_output_rows(&o, run, c.params, wheelset);

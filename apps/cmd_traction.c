@@ -143,11 +143,11 @@ static void points_json(json_writer *w, const void *user)
 static int write_csv(cli_common *c, const char *cmd, const point_table *tab)
 {
   vtg__afile fa;
-  if (cli_make_out_dir(c, cmd)) return 1;
-  FILE *csv = cli_open_out(c, cmd, "traction.csv", &fa);
+  FILE *csv = cli_open_table(c, cmd, "traction.csv",
+                             "speed_kmh,speed_m_s,force_N,axle_force_N,wheel_torque_N_m,motor_speed_rad_s,"
+                             "motor_torque_N_m,adhesion,resistance_N,acceleration_m_s2",
+                             &fa);
   if (!csv) return 1;
-  fprintf(csv, "speed_kmh,speed_m_s,force_N,axle_force_N,wheel_torque_N_m,motor_speed_rad_s,motor_torque_N_m,adhesion,"
-               "resistance_N,acceleration_m_s2\n");
   for (size_t k = 0; k < tab->n; ++k) {
     const point *p = &tab->p[k];
     fprintf(csv, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", tab->kmh[k], p->v, p->f, p->fa, p->tw, p->om,

@@ -44,7 +44,8 @@ static void print_table(const cli_rows *o, const vtg_wheelset *ws)
 {
 #define V(name) cli_rows_value(o, name)
 #define T(name) cli_rows_value_in(o, "table3", name)
-  printf("wheelset (%s): mass %.1f kg, Ixx %.1f, Iyy %.1f, Izz %.1f kg m^2 (paper Table 3: %.0f kg, %.0f, %.0f, %.0f)\n",
+  printf("wheelset (%s): mass %.1f kg, Ixx %.1f, Iyy %.1f, Izz %.1f kg m^2 "
+         "(paper Table 3: %.0f kg, %.0f, %.0f, %.0f)\n",
          cli_rows_str(o, "model"), V("mass_kg"), V("Ixx_kg_m2"), V("Iyy_kg_m2"), V("Izz_kg_m2"), T("mass_kg"),
          T("Ixx_kg_m2"), T("Iyy_kg_m2"), T("Izz_kg_m2"));
   if (isfinite(V("y_com_m"))) printf("centre of mass at y = %+.4f m (toward the gear side when > 0)\n", V("y_com_m"));

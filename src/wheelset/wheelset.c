@@ -1,6 +1,7 @@
-/* The wheelset object: built-in FE model of a motor wheelset from its geometry, its modal reduction,
- * the Eulerian rotating formulation (Wang et al. sec. 2.3, eqs. 9-16, after Baeza et al. VSD 46 (2008)
- * 647 and Fayos et al. JSV 306 (2007) 618) and the rigid option. */
+/* The wheelset: built-in FE model of a motor wheelset from its geometry, its modal reduction, the Eulerian
+ * rotating formulation (Wang et al. sec. 2.3, eqs. 9-16, after Baeza et al. VSD 46 (2008) 647 and Fayos et al.
+ * JSV 306 (2007) 618), the rigid option, or a modal file (modes_io.c); the queries and runtime forces. The object
+ * itself (allocation, copy, release) is wheelset_object.c. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
