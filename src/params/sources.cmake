@@ -1,5 +1,6 @@
 list(APPEND VTG_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/tables.c
+  ${CMAKE_CURRENT_LIST_DIR}/core_params.c
   ${CMAKE_CURRENT_LIST_DIR}/registry.c
   ${CMAKE_CURRENT_LIST_DIR}/params.c
   ${CMAKE_CURRENT_LIST_DIR}/casefile.c)

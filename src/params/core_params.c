@@ -1,4 +1,5 @@
-/* Registry entries shared by every subsystem (see src/params/param_def.h). */
+/* Registry entries of the core keys, shared by every subsystem (see src/params/param_def.h). They sit in the
+ * registry's folder: core is below params and includes nothing of it. */
 #include "params/param_def.h"
 
 const vtg_param_def vtg__core_param_table[] = {
