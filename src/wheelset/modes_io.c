@@ -191,7 +191,8 @@ static int parse_modes(reader *r, parsed *d)
   vtg_context *ctx = r->ctx;
   int rc;
   double dn;
-  if ((rc = expect_line(r, "'modes'")) || (rc = keyword(r, "modes", 2)) || (rc = num(r, 1, "mode count", &dn))) return rc;
+  if ((rc = expect_line(r, "'modes'")) || (rc = keyword(r, "modes", 2)) || (rc = num(r, 1, "mode count", &dn)))
+    return rc;
   if (!(dn >= 0 && dn == floor(dn) && dn <= 10000))
     return vtg__fail(ctx, VTG_E_RANGE, "%s:%d: mode count must be an integer 0..10000 (got %g)", r->path, r->line, dn);
   const size_t nf = (size_t)dn, n1 = nf ? nf : 1;
@@ -230,7 +231,8 @@ static int parse_sections(reader *r, parsed *d)
     const char *s = r->tok[0];
     if (strcmp(s, "end") == 0) return VTG_OK;
     if (strcmp(s, "gyroscopic") == 0)
-      rc = parse_section(r, s, "gyroscopic size", "size must be 6 + modes =", nfull, " (given once)", nfull, nfull, &d->Gf);
+      rc = parse_section(r, s, "gyroscopic size", "size must be 6 + modes =", nfull, " (given once)", nfull, nfull,
+                         &d->Gf);
     else if (strcmp(s, "centrifugal_stiffness") == 0)
       rc = parse_section(r, s, "matrix size", "size must equal the mode count", nf, "", nf, nf, &d->Kf);
     else if (strcmp(s, "centrifugal_force") == 0)
