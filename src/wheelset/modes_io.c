@@ -217,7 +217,7 @@ static int parse_section(reader *r, const char *name, const char *size_what, con
   if ((rc = keyword(r, name, 2)) || (rc = num(r, 1, size_what, &d))) return rc;
   if (d != (double)expect || *dst)
     return vtg__fail(r->ctx, VTG_E_PARSE, "%s:%d: %s %s %zu%s", r->path, r->line, name, size_rule, expect, tail);
-  if (!(*dst = vtg__calloc(r->ctx, rows * cols ? rows * cols : 1, sizeof(double)))) return VTG_E_NOMEM;
+  if (!(*dst = vtg__calloc(r->ctx, rows * cols > 0 ? rows * cols : 1, sizeof(double)))) return VTG_E_NOMEM;
   return read_matrix(r, rows, cols, *dst, name);
 }
 
