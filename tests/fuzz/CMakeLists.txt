@@ -11,7 +11,7 @@ foreach(h IN LISTS VTG_FUZZ_HARNESSES)
   set(src fuzz_${h}.c)
   if(h STREQUAL "cli")
     list(APPEND src ${PROJECT_SOURCE_DIR}/apps/main.c ${PROJECT_SOURCE_DIR}/apps/cli.c ${PROJECT_SOURCE_DIR}/apps/json.c
-         ${PROJECT_SOURCE_DIR}/apps/json_read.c ${PROJECT_SOURCE_DIR}/apps/run_case.c
+         ${PROJECT_SOURCE_DIR}/apps/json_read.c ${PROJECT_SOURCE_DIR}/apps/rows.c ${PROJECT_SOURCE_DIR}/apps/run_case.c
          ${PROJECT_SOURCE_DIR}/apps/provenance.c ${PROJECT_SOURCE_DIR}/apps/run_output.c ${PROJECT_SOURCE_DIR}/apps/progress.c
          ${VTG_FUZZ_CLI_SOURCES})
   endif()
