@@ -1,5 +1,5 @@
 /* Private: the library's shared numerics. Column statistics of a (strided) series in one pass, and the solve of a
- * symmetric positive definite banded system through LAPACK. Never installed. */
+ * symmetric positive definite banded system through LAPACK (interpolation tables: core/table.h). Never installed. */
 #ifndef VTGEAR_SRC_CORE_NUMERICS_H
 #define VTGEAR_SRC_CORE_NUMERICS_H
 
