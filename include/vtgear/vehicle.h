@@ -92,7 +92,8 @@ VTG_API int vtg_vehicle_run_summary(const vtg_vehicle_run *run, const char *name
 
 /**
  * Apply the reference case of the paper's studies to @p params (what `vtgear run` runs without a case
- * file): 300 km/h, 100 um pinion eccentricity, German low-disturbance slab track, and the wheelset model
+ * file): 300 km/h, 100 um pinion eccentricity, slab track with TB/T 3352 irregularity and Sato
+ * short-wave roughness (docs/studies.md, "The paper case"), and the wheelset model
  * and time step that case uses today (docs/vehicle.md). Keys set later override it.
  * @return VTG_OK; VTG_E_INVALID_ARG (NULL); the statuses of vtg_params_assign.
  * @since 0.1

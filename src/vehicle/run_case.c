@@ -7,12 +7,13 @@
 /* Wang et al. §3.3: 300 km/h, 100 um pinion eccentricity; track irregularity of a Chinese high-speed line in
  * the paper: here TB/T 3352-2014 (2-120 m) plus Sato's short-wave rail roughness at the good-track level
  * (0.01-2 m, contact filter; docs/studies.md "The paper case"); the studies run the same case (their grids add
- * only vehicle.run.dt_policy = creep_limit); flexible wheelsets (docs/vehicle.md §5.2); the
+ * only vehicle.run.dt_policy = creep_limit, which keeps solver.dt while the implicit creep update is on); flexible wheelsets (docs/vehicle.md §5.2); the
  * rails' bending branches only (track.rail.shear_branch = dropped: every summary figure within 0.11 % of the
  * full Timoshenko rail at the same dt, docs/performance.md) and dt = 1e-5 s (1.25e-5 s already
- * moves the bogie's lateral RMS by 9 %, docs/performance.md). dt = 1e-5 s is 0.99 x the creep-damping limit
- * (1.014e-5 s): every figure within 0.34 % of 5e-6 s except the left wheel's angular acceleration (+2.5 %);
- * vehicle.run.dt_policy = creep_limit takes 7.14e-6 s, within 0.30 % (docs/timestep.md §7).
+ * moves the bogie's lateral RMS by 9 %, docs/performance.md). The creep forces' velocity dependence is
+ * integrated linearly-implicitly at each contact (contact.creep.implicit = on), so dt = 1e-5 s is no longer
+ * bound by the creep-damping limit (1.014e-5 s explicit): every summary figure within 0.33 % of explicit runs
+ * at 2.5e-6 s at 100-350 km/h (docs/timestep.md §8).
  * Every rail torsion mode is kept (track.rail.modes_torsion from the cut-off, 1433): 400 modes would keep the
  * summary within 0.63 % and raise the creep limit to 2.7e-5 s, but leave the rail head's lateral receptance
  * 2-3 times off above 2 kHz, and even 1000 modes 17-22 % off below 2.5 kHz (docs/track.md, "Torsion modes of
