@@ -18,6 +18,14 @@ const char *vtg__contact_param_text(vtg_context *ctx, const vtg_params *params, 
  * and the approach factor r. Returns VTG_OK or VTG_E_NUMERIC. */
 int vtg__hertz_coeffs(double A, double B, double *mx, double *ny, double *r);
 
+/* Zhai's simplified normal contact law delta = G N^(2/3) with G = A R^B in m/N^(2/3), R the wheel radius in m
+ * (Zhai 2009, docs/contact.md "Normal contact"): the one place of these constants (vtg_hertz_zhai_constant and
+ * the wheel-rail element's "zhai" normal model both read them). */
+#define VTG__ZHAI_CONICAL_A 4.57e-8
+#define VTG__ZHAI_CONICAL_B (-0.149)
+#define VTG__ZHAI_WORN_A 3.86e-8
+#define VTG__ZHAI_WORN_B (-0.115)
+
 /* Kalker coefficients without checks: g = a/b > 0, 0 <= nu <= 0.5. */
 void vtg__kalker(double a_over_b, double nu, double c[4]);
 

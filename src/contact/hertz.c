@@ -170,8 +170,8 @@ int vtg_hertz_zhai_constant(vtg_context *ctx, double R, int tread, double *G)
   if (!G) return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: NULL output pointer", fn);
   int rc = vtg__check_positive(ctx, R, fn, "wheel_radius");
   if (rc) return rc;
-  if (tread == VTG_ZHAI_TREAD_CONICAL) *G = 4.57 * pow(R, -0.149) * 1e-8;
-  else if (tread == VTG_ZHAI_TREAD_WORN) *G = 3.86 * pow(R, -0.115) * 1e-8;
+  if (tread == VTG_ZHAI_TREAD_CONICAL) *G = VTG__ZHAI_CONICAL_A * pow(R, VTG__ZHAI_CONICAL_B);
+  else if (tread == VTG_ZHAI_TREAD_WORN) *G = VTG__ZHAI_WORN_A * pow(R, VTG__ZHAI_WORN_B);
   else return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: unknown tread type %d (0 conical, 1 worn)", fn, tread);
   return VTG_OK;
 }

@@ -100,8 +100,8 @@ int vtg_wheel_rail_create(vtg_context *ctx, const vtg_params *params, const vtg_
     return vtg__fail(ctx, VTG_E_RANGE, "%s: contact.material.poisson must be < 0.5 for Hertz (got %g)", fn, pv);
   }
   e->normal_model = (int)nm; /* 0 hertz, 1 zhai */
-  e->zhai_a = tread == 0 ? 4.57e-8 : 3.86e-8;
-  e->zhai_b = tread == 0 ? -0.149 : -0.115;
+  e->zhai_a = tread == 0 ? VTG__ZHAI_CONICAL_A : VTG__ZHAI_WORN_A;
+  e->zhai_b = tread == 0 ? VTG__ZHAI_CONICAL_B : VTG__ZHAI_WORN_B;
   /* choice order "she|fastsim|linear" -> model constants */
   e->creep_model = cm == 0 ? VTG_CREEP_SHE : cm == 1 ? VTG_CREEP_FASTSIM : VTG_CREEP_LINEAR;
   e->implicit = impl == 1.0; /* choice "off|on" */

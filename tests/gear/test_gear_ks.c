@@ -4,14 +4,15 @@
  * frequency sweep up and down through the primary resonance must show the softening jump: a band
  * below the linear natural frequency where the down-sweep stays on the large-amplitude (contact
  * loss) branch while the up-sweep stays on the small one. Writes the sweep data (gear_ks_sweep.csv
- * in the working directory, or in $VTG_GEAR_FIG_DIR). */
+ * in the working directory, or in $VTG_GEAR_FIG_DIR); test_gear_ks_hb.py compares it with an independent
+ * harmonic-balance solution of the same equation (the ends of both branches and the RMS along them). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "harness.h"
 #include "common.h"
 
-#define NF 45
+#define NF 221
 #define STEPS 64 /* RK4 steps per mesh period */
 
 typedef struct {
