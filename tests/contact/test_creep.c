@@ -113,7 +113,8 @@ int main(void)
   vtg_creep_she_factor(ctx, 1.5, &f);
   CHECK_NEAR(1.5 * f, 1.5 - 1.5 * 1.5 / 3 + 1.5 * 1.5 * 1.5 / 27, 1e-15, "SHE: cubic at beta = 1.5");
 
-  /* creep forces: FASTSIM against Kalker's linear theory at small creepage, for three ellipses */
+  /* creep forces: FASTSIM against Kalker's linear theory at small creepage, for three ellipses (3.1e-4 off,
+   * spin 3.6e-4: bounds 1e-3 and 1.5e-3) */
   const double N = 7e4, mu = 0.3, G = 8e10, pn = 0.28;
   double Fl[3], Ff[3], Fs[3];
   static const double ell[][2] = {{6e-3, 6e-3}, {4e-3, 8e-3}, {8e-3, 4e-3}};
@@ -122,20 +123,20 @@ int main(void)
     vtg_creep_forces(ctx, VTG_CREEP_LINEAR, a, b, N, mu, G, pn, 1e-6, 0, 0, Fl);
     vtg_creep_forces(ctx, VTG_CREEP_FASTSIM, a, b, N, mu, G, pn, 1e-6, 0, 0, Ff);
     snprintf(what, sizeof what, "a/b = %.2g: FASTSIM Fx = Kalker linear at xi = 1e-6", a / b);
-    CHECK_REL(Ff[0], Fl[0], 0.005, what);
+    CHECK_REL(Ff[0], Fl[0], 1e-3, what);
     vtg_creep_forces(ctx, VTG_CREEP_LINEAR, a, b, N, mu, G, pn, 0, 1e-6, 0, Fl);
     vtg_creep_forces(ctx, VTG_CREEP_FASTSIM, a, b, N, mu, G, pn, 0, 1e-6, 0, Ff);
     snprintf(what, sizeof what, "a/b = %.2g: FASTSIM Fy = Kalker linear at eta = 1e-6", a / b);
-    CHECK_REL(Ff[1], Fl[1], 0.005, what);
+    CHECK_REL(Ff[1], Fl[1], 1e-3, what);
     vtg_creep_forces(ctx, VTG_CREEP_LINEAR, a, b, N, mu, G, pn, 0, 0, 1e-4, Fl);
     vtg_creep_forces(ctx, VTG_CREEP_FASTSIM, a, b, N, mu, G, pn, 0, 0, 1e-4, Ff);
     snprintf(what, sizeof what, "a/b = %.2g: FASTSIM Fy(spin) = Kalker linear at phi = 1e-4 1/m", a / b);
-    CHECK_REL(Ff[1], Fl[1], 0.01, what);
-    /* full slip at large creepage: |F| -> mu N (FASTSIM within 2 %, SHE within 0.1 %) */
+    CHECK_REL(Ff[1], Fl[1], 1.5e-3, what);
+    /* full slip at large creepage: |F| -> mu N (FASTSIM 3.6e-4 off: bound 2e-3; SHE within 0.1 %) */
     vtg_creep_forces(ctx, VTG_CREEP_FASTSIM, a, b, N, mu, G, pn, -0.05, 0.02, 0, Ff);
     vtg_creep_forces(ctx, VTG_CREEP_SHE, a, b, N, mu, G, pn, -0.05, 0.02, 0, Fs);
     snprintf(what, sizeof what, "a/b = %.2g: FASTSIM |F| -> mu N at large creepage", a / b);
-    CHECK_REL(hypot(Ff[0], Ff[1]), mu * N, 0.02, what);
+    CHECK_REL(hypot(Ff[0], Ff[1]), mu * N, 2e-3, what);
     snprintf(what, sizeof what, "a/b = %.2g: SHE |F| = mu N at large creepage", a / b);
     CHECK_REL(hypot(Fs[0], Fs[1]), mu * N, 1e-3, what);
     snprintf(what, sizeof what, "a/b = %.2g: saturated force keeps the creepage direction", a / b);

@@ -7,13 +7,17 @@ usually followed by the check's message in quotes. For each reference this test 
 check, check_le, raises or assert in Python or shell), and that the quoted message, with its placeholders
 (..., <name>, N, printf conversions) left out, appears in that check's statement (from LINE to its closing
 parenthesis, with the lines before it that prepare its message) in the same order. A row without a check in the suite says so: its column starts with "none (" (a bench,
-an example run, a code review). Usage: validation_refs.py [REPO]. Exit 1 on the first list of stale rows.
+an example run, a code review). Usage: validation_refs.py [--fix] [REPO]; exit 1 when a row is stale.
+--fix moves each stale reference whose quoted message is found at another check of the same file to that check
+(the one nearest the old line) and rewrites docs/validation.md; what it cannot place is still reported.
 """
 import os
 import re
 import sys
 
-repo = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", ".."))
+args = [a for a in sys.argv[1:] if a != "--fix"]
+fix = "--fix" in sys.argv[1:]
+repo = os.path.abspath(args[0] if args else os.path.join(os.path.dirname(__file__), "..", ".."))
 doc_path = os.path.join(repo, "docs", "validation.md")
 tests_dir = os.path.join(repo, "tests")
 
@@ -99,6 +103,20 @@ def in_order(parts, text):
     return None
 
 
+def relocate(name, line, message):
+    """The line of the check of the same file whose statement holds the message, nearest to line; or None."""
+    path = source(name)
+    if path is None or message is None:
+        return None
+    text = lines(path)
+    best = None
+    for j in range(1, len(text) + 1):
+        if CHECK.search(text[j - 1]) and check_ref(name, j, message) is None:
+            if best is None or abs(j - line) < abs(best - line):
+                best = j
+    return best
+
+
 def table_rows(doc):
     """(line number, section heading, test column) of each row of the two kinds of table."""
     section, header = None, False
@@ -121,7 +139,7 @@ def table_rows(doc):
 def main():
     with open(doc_path, encoding="utf-8") as f:
         doc = f.read()
-    problems, nrows, nrefs, nnone = [], 0, 0, 0
+    problems, fixes, nrows, nrefs, nnone = [], [], 0, 0, 0
     for n, section, cell in table_rows(doc):
         nrows += 1
         refs = list(REF.finditer(cell))
@@ -140,8 +158,20 @@ def main():
             quoted = re.match(r'\s*"([^"]*)"', cell[m.end():end])
             nrefs += 1
             err = check_ref(m.group(1), int(m.group(2)), quoted.group(1) if quoted else None)
+            if err and fix:
+                moved = relocate(m.group(1), int(m.group(2)), quoted.group(1) if quoted else None)
+                if moved is not None:
+                    fixes.append((n, m.group(0), "`%s:%d`" % (m.group(1), moved)))
+                    continue
             if err:
                 problems.append("docs/validation.md:%d: %s" % (n, err))
+    if fixes:
+        rows = doc.split("\n")
+        for n, old, new in fixes:
+            rows[n - 1] = rows[n - 1].replace(old, new, 1)
+            print("fixed: docs/validation.md:%d: %s -> %s" % (n, old, new))
+        with open(doc_path, "w", encoding="utf-8") as f:
+            f.write("\n".join(rows))
     for p in problems:
         print("FAIL: " + p)
     ok = nrows > 100 and nrefs > nrows and not problems
