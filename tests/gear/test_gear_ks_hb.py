@@ -29,6 +29,7 @@ import sys
 from harness import check, check_le, done, need, skip
 
 need("numpy")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # small products: BLAS threads only cost on a busy machine
 import numpy as np  # noqa: E402
 
 A = (0.2, 0.1, 0.05)
