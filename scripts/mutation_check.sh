@@ -26,14 +26,14 @@ done
 shift $((OPTIND - 1))
 jobs=${JOBS:-2}
 
-# name | file | pattern (sed basic regex) | replacement | what it perturbs (each by 1 %)
+# name | file | pattern (sed basic regex, no '#': the sed delimiter) | replacement | what it perturbs (each by 1 %)
 perturbations=(
   "mesh_stiffness|src/gear/gear_stiffness.c|if (k) \*k = 1.0 / c;|if (k) *k = 1.01 / c;|single-pair tooth stiffness k = 1/c (all mesh stiffness)"
   "hertz_constant|src/contact/hertz.c|pow(3.0 \* M_PI \* load \* ksum / 4.0, 2.0 / 3.0)|pow(3.03 * M_PI * load * ksum / 4.0, 2.0 / 3.0)|Hertz approach delta: the constant 3 pi/4 of (3 pi N k / 4)^(2/3)"
   "rail_iy|src/track/rail.c|7.745e-3, 3.217e-5,|7.745e-3, 3.24917e-5,|CHN60 vertical second moment of area 3.217e-5 m^4"
   "kalker_c22|src/contact/creep.c|{3.40, 3.67, 3.98}|{3.40, 3.7067, 3.98}|Kalker C22 at a/b = 1, nu = 0.25 (Table E.3)"
   "zhai_psi|src/solver/solver_params.c|VTG_REAL(\"solver.zhai_psi\", \"ratio\", 0.5,|VTG_REAL(\"solver.zhai_psi\", \"ratio\", 0.505,|Zhai integration parameter psi (default 0.5)"
-  "zhai_contact_G|src/contact/contact_internal.h|#define VTG__ZHAI_CONICAL_A 4.57e-8|#define VTG__ZHAI_CONICAL_A 4.6157e-8|Zhai's contact constant G = 4.57e-8 R^-0.149 (conical tread; the one definition both vtg_hertz_zhai_constant and the wheel-rail element read)"
+  "zhai_contact_G|src/contact/contact_internal.h|VTG__ZHAI_CONICAL_A 4.57e-8|VTG__ZHAI_CONICAL_A 4.6157e-8|Zhai's contact constant G = 4.57e-8 R^-0.149 (conical tread; the one definition both vtg_hertz_zhai_constant and the wheel-rail element read)"
 )
 
 if [ -n "$reuse" ]; then
