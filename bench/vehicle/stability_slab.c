@@ -39,8 +39,7 @@ int main(int argc, char **argv)
   if (fixture_build(ctx, p, V, FIXTURE_SLAB_TRACK, 1, &m)) return 1;
   size_t n = vtg_system_dof_count(m.sys);
   double *q = calloc(n, sizeof *q);
-  if (vtg__vehicle_slab_track_start(m.st, &m.car, ctx, q, n)) return 1;
-  fixture_lower_onto_slab(&m, q);
+  if (fixture_static_start(&m, q, NULL)) return 1;
   vtg__vehicle_transmission_start(m.tr, q, n);
   for (int j = 0; j < 4; ++j) q[m.car.wheelset[j] + 1] = y0;
   vtg_system_set_state(m.sys, 0.0, q, NULL);
@@ -60,7 +59,7 @@ int main(int argc, char **argv)
   clock_t c0 = clock();
   int rc = 0;
   for (size_t k = 1; k <= steps && !rc; ++k) {
-    if (k % 200 == 1 && (rc = vtg__vehicle_slab_track_follow(m.st, m.sys, NULL))) break;
+    if (k % 200 == 1 && (rc = vtg_wheel_rail_coupling_follow(m.wr, m.sys, NULL))) break;
     if ((rc = vtg_integrator_step(it))) break;
     vtg_system_get_state(m.sys, NULL, q, NULL);
     size_t w = (size_t)(k * dt / win);

@@ -29,6 +29,7 @@
 #include "vtgear/gear.h"
 #include "vtgear/contact.h"
 #include "vtgear/wheelset.h"
+#include "vtgear/coupling.h"
 #include "vtgear/vehicle.h"
 
 #endif /* VTGEAR_VTGEAR_H */

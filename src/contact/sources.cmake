@@ -6,7 +6,15 @@ list(APPEND VTG_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/profile.c
   ${CMAKE_CURRENT_LIST_DIR}/profile_data.c
   ${CMAKE_CURRENT_LIST_DIR}/geometry.c
-  ${CMAKE_CURRENT_LIST_DIR}/wheel_rail.c)
+  ${CMAKE_CURRENT_LIST_DIR}/wheel_rail.c
+  ${CMAKE_CURRENT_LIST_DIR}/coupling.c
+  ${CMAKE_CURRENT_LIST_DIR}/coupling_ws.c
+  ${CMAKE_CURRENT_LIST_DIR}/coupling_eval.c
+  ${CMAKE_CURRENT_LIST_DIR}/coupling_implicit.c
+  ${CMAKE_CURRENT_LIST_DIR}/coupling_slab.c
+  ${CMAKE_CURRENT_LIST_DIR}/coupling_flex.c
+  ${CMAKE_CURRENT_LIST_DIR}/coupling_statics.c
+  ${CMAKE_CURRENT_LIST_DIR}/creep_step.c)
 
 # Where the benchmark profiles are found (src/contact/profile_data.c): share/vtgear relative to the installed
 # library's directory, and the source tree's data/ for a library run from its build tree.

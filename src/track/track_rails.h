@@ -1,4 +1,4 @@
-/* Both rails at one point in one call (internal; the coupled runs' per-step path, src/vehicle/slab_track.c):
+/* Both rails at one point in one call (internal; the coupled runs' per-step path, src/contact/coupling_eval.c):
  * the same as vtg_track_rail_eval / vtg_track_point_load for rail 0 and rail 1, with the mode tables read
  * once for both rails (docs/performance.md). */
 #ifndef VTG_TRACK_RAILS_H

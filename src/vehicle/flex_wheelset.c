@@ -1,16 +1,14 @@
 /* The flexible wheelset (src/wheelset, Wang et al. §2.3, eqs. 9-16) inside the motor car (docs/vehicle.md
- * §5.2): interface markers that follow the elastic modes, the contact points' elastic motion for the
- * wheel-rail element (eq. 13) and the loads back onto the modes (generalized forces P^T F), and the
- * spin-dependent terms of eq. 16 with the running spin Omega = V / r0 + beta' (the system's beta is the
- * perturbation of the nominal spin, as for the rigid wheelsets). */
+ * §5.2): interface markers that follow the elastic modes, and the spin-dependent terms of eq. 16 with the
+ * running spin Omega = V / r0 + beta' (the system's beta is the perturbation of the nominal spin, as for the
+ * rigid wheelsets). The contact points' elastic motion and loads are the wheel-rail coupling's
+ * (src/contact/coupling_flex.c). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "core/internal.h"
 #include "vehicle/vehicle_internal.h"
-#include "wheelset/wheelset_elastic.h"
-#include "vtgear/contact.h"
 #include "vtgear/elements.h"
 #include "vtgear/wheelset.h"
 
@@ -37,68 +35,6 @@ int vtg__vehicle_flex_marker(vtg_system_builder *b, const vtg__vehicle_car *car,
     ++m;
   }
   return vtg_system_builder_add_linear_marker(b, name, m, dofs, g);
-}
-
-int vtg__vehicle_flex_contact_init(vtg_context *ctx, vtg__vehicle_flex_contact *fc, const vtg_wheelset *ws,
-                                   double omega0, double cgy)
-{
-  memset(fc, 0, sizeof *fc);
-  fc->ws = ws;
-  fc->n = vtg_wheelset_dof_count(ws);
-  fc->omega0 = omega0;
-  fc->cgy = cgy;
-  int rc = vtg_wheelset_point_position(ws, VTG_WHEELSET_CONTACT_LEFT, fc->pos[0]);
-  if (!rc) rc = vtg_wheelset_point_position(ws, VTG_WHEELSET_CONTACT_RIGHT, fc->pos[1]);
-  if (rc) return rc;
-  fc->work = vtg__calloc(ctx, 2 * fc->n, sizeof *fc->work);
-  return fc->work ? VTG_OK : VTG_E_NOMEM;
-}
-
-void vtg__vehicle_flex_contact_free(vtg__vehicle_flex_contact *fc)
-{
-  if (!fc) return;
-  vtg__free(fc->work);
-  fc->work = NULL;
-}
-
-int vtg__vehicle_flex_contact_state(vtg__vehicle_flex_contact *fc, const double *q, const double *qd, double du[6],
-                                    double extra[6])
-{
-  const size_t n = fc->n;
-  double *qw = fc->work, *qdw = fc->work + n;
-  memcpy(qw, q, n * sizeof *qw);
-  memcpy(qdw, qd, n * sizeof *qdw);
-  qdw[VTG_WHEELSET_BETA] += fc->omega0; /* the running spin enters the convective terms of eq. 13 */
-  for (int s = 0; s < 2; ++s) {
-    const int pt = s == 0 ? VTG_WHEELSET_CONTACT_LEFT : VTG_WHEELSET_CONTACT_RIGHT;
-    /* the full motion minus the rigid part, which the contact element computes itself (incl. the -Omega r0 psi
-     * yaw term): one pass per point (docs/performance.md) */
-    double d[3], v[3];
-    int rc = vtg__wheelset_point_elastic(fc->ws, pt, qw, qdw, n, d, v);
-    if (rc) return rc;
-    for (int c = 0; c < 3; ++c) {
-      du[3 * s + c] = d[c];
-      extra[VTG_EXTRA_N * s + c] = v[c];
-    }
-  }
-  return VTG_OK;
-}
-
-int vtg__vehicle_flex_contact_forces(const vtg__vehicle_flex_contact *fc, const double load[12], double *f)
-{
-  const size_t n = fc->n;
-  memset(f, 0, n * sizeof *f);
-  for (int s = 0; s < 2; ++s) {
-    const int pt = s == 0 ? VTG_WHEELSET_CONTACT_LEFT : VTG_WHEELSET_CONTACT_RIGHT;
-    const double *F = load + 6 * s, *Mc = load + 6 * s + 3;
-    /* moment about the nominal contact point: M_p = M_c - (r_p - r_c) x F, r_c = (0, -cgy, 0) */
-    const double r[3] = {fc->pos[s][0], fc->pos[s][1] + fc->cgy, fc->pos[s][2]};
-    const double l[6] = {F[0], F[1], F[2], Mc[0] - (r[1] * F[2] - r[2] * F[1]), Mc[1] - (r[2] * F[0] - r[0] * F[2]),
-                         Mc[2] - (r[0] * F[1] - r[1] * F[0])};
-    int rc = vtg_wheelset_add_point_load(fc->ws, pt, l, f, n);
-    if (rc) return rc;
-  }
-  return VTG_OK;
 }
 
 /* ---- spin terms of eq. 16 */

@@ -9,6 +9,7 @@
 #include "core/numerics.h"
 #include "params/param_def.h"
 #include "vehicle/vehicle_internal.h"
+#include "vtgear/coupling.h"
 #include "vtgear/gear.h"
 #include "vtgear/integrator.h"
 #include "vtgear/output.h"
@@ -70,8 +71,8 @@ struct vtg_vehicle_run {
   vtg_integrator *it;
   vtg__vehicle_car car;
   vtg__vehicle_transmission *tr;
-  vtg__vehicle_slab_track *slab;
-  vtg__vehicle_rigid_track *rigid;
+  vtg_wheel_rail_coupling *wr;       /* the wheelsets on the track */
+  int slab;                          /* 1: on the slab track, 0: the rigid track */
   vtg__vehicle_acceleration *acc;
   vtg_wheelset *flex;               /* flexible wheelset model (NULL: rigid wheelsets) */
   vtg__vehicle_flex_rotors *rotors; /* its spin terms */
@@ -94,8 +95,7 @@ void vtg_vehicle_run_destroy(vtg_vehicle_run *r)
   vtg_integrator_destroy(r->it);
   vtg_system_destroy(r->sys);
   vtg__vehicle_transmission_destroy(r->tr);
-  vtg__vehicle_slab_track_destroy(r->slab);
-  vtg__vehicle_rigid_track_destroy(r->rigid);
+  vtg_wheel_rail_coupling_destroy(r->wr);
   vtg__vehicle_acceleration_destroy(r->acc);
   vtg__vehicle_flex_rotors_destroy(r->rotors);
   vtg_wheelset_destroy(r->flex);
@@ -174,20 +174,9 @@ static int static_start(vtg_vehicle_run *r)
   const size_t n = vtg_system_dof_count(r->sys);
   double *q = vtg__calloc(ctx, n, sizeof *q);
   if (!q) return VTG_E_NOMEM;
-  double dz = 0.0;
-  if (r->slab) {
-    if ((rc = vtg__vehicle_slab_track_start(r->slab, &r->car, ctx, q, n))) {
-      vtg__free(q);
-      return rc;
-    }
-    dz = r->slab->z_contact + r->slab->z_rail_static;
-  } else {
-    dz = r->rigid->z_static;
-  }
-  for (size_t i = 0; i < n; ++i) {
-    const char *name = vtg_system_dof_name(r->sys, i);
-    size_t len = strlen(name);
-    if (strncmp(name, "track.", 6) && len > 2 && strcmp(name + len - 2, ".z") == 0) q[i] = dz;
+  if ((rc = vtg_wheel_rail_coupling_static_start(r->wr, r->sys, q, n, NULL))) {
+    vtg__free(q);
+    return rc;
   }
   vtg__vehicle_transmission_start(r->tr, q, n);
   rc = vtg_system_set_state(r->sys, 0.0, q, NULL);
@@ -244,21 +233,25 @@ int vtg_vehicle_run_create(vtg_context *ctx, const vtg_params *params, vtg_vehic
   if ((rc = vtg_system_builder_create(ctx, p, &b))) goto fail;
   if ((rc = vtg__vehicle_add_car(ctx, p, b, &in, r0, inertia, 1, &r->car))) goto fail;
   if (r->flex && (rc = vtg__vehicle_add_flex_rotors(ctx, b, &r->car, r->speed / r0, &r->rotors))) goto fail;
-  if (track == 0.0) rc = vtg__vehicle_add_slab_track(ctx, p, b, &r->car, r->speed, r0, in.wheelset_cg_y, &r->slab);
-  else rc = vtg__vehicle_add_rigid_track(ctx, p, b, &r->car, r->speed, r0, in.wheelset_cg_y, &r->rigid);
-  if (rc) goto fail;
+  r->slab = track == 0.0; /* choice 0 = slab */
+  if ((rc = vtg__vehicle_add_coupling(ctx, p, b, &r->car, r->slab, r->speed, r0, in.wheelset_cg_y, &r->wr))) goto fail;
   if ((rc = vtg__vehicle_add_transmission(ctx, p, b, &r->car, &in, r->speed, r0, !accel, &r->tr))) goto fail;
   if (accel && (rc = vtg__vehicle_add_acceleration(ctx, p, b, &r->car, r->tr, r->speed, r0, iyy, &r->acc))) goto fail;
   if ((rc = vtg_system_build(b, &r->sys))) goto fail;
   vtg_system_builder_destroy(b);
   b = NULL;
-  if (r->slab && (rc = vtg__vehicle_slab_track_bind(r->slab, r->sys))) goto fail;
+  if ((rc = vtg_wheel_rail_coupling_bind(r->wr, r->sys))) goto fail;
   if ((rc = cols_build(r))) goto fail;
   if (r->flex && (rc = flex_rows(r))) goto fail;
   if ((rc = static_start(r))) goto fail;
   if (r->slab) { /* creep-damping step limit; vehicle.run.dt_policy = creep_limit may lower dt (docs/timestep.md) */
-    double dt_use = r->dt;
-    if ((rc = vtg__vehicle_slab_creep_check(r->slab, &r->car, r->sys, p, &dt_use))) goto fail;
+    double dt_use = r->dt, policy = 0.0;
+    vtg_creep_step_policy pol = {0, 1.0, rate};
+    if ((rc = vtg__param_get(p, "vehicle.run.dt_policy", &policy)) ||
+        (rc = vtg__param_get(p, "vehicle.run.dt_margin", &pol.margin)))
+      goto fail;
+    pol.adapt = policy == 1.0; /* choice 1 = creep_limit */
+    if ((rc = vtg_wheel_rail_coupling_creep_check(r->wr, r->sys, p, &pol, &dt_use))) goto fail;
     if (dt_use != r->dt && (rc = vtg_params_set(r->params, "solver.dt", dt_use))) goto fail;
     r->dt = dt_use; /* the integrator reads solver.dt; summary dt_s reports it */
   }
@@ -295,7 +288,7 @@ int vtg_vehicle_run_execute(vtg_vehicle_run *r, vtg_vehicle_progress_fn progress
   int rc = VTG_OK;
   if (n_settle == 0) vtg__vehicle_transmission_reset_counters(r->tr); /* the summary counts the recorded window */
   while (k < n_total) {
-    if (r->slab && (rc = vtg__vehicle_slab_track_follow(r->slab, r->sys, NULL))) break;
+    if ((rc = vtg_wheel_rail_coupling_follow(r->wr, r->sys, NULL))) break;
     size_t m = n_total - k < chunk ? n_total - k : chunk;
     /* One BLAS-thread section per chunk: the per-step sections inside nest (a depth count), so OpenBLAS's
      * thread count is set once per 200 steps, not twice per step (src/core/blas.c). */

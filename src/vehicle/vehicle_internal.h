@@ -95,27 +95,9 @@ int vtg__vehicle_add_car(vtg_context *ctx, const vtg_params *p, struct vtg_syste
 int vtg__vehicle_axle_marker(struct vtg_system_builder *b, size_t ws_first, const char *name, double rx, double ry,
                              double rz);
 
-/* The flexible wheelset in the car (src/vehicle/flex_wheelset.c, docs/vehicle.md §5.2). */
+/* The flexible wheelset in the car (src/vehicle/flex_wheelset.c, docs/vehicle.md §5.2); its contact points are
+ * the wheel-rail coupling's (src/contact/coupling_flex.c). */
 struct vtg_wheelset;
-/* Elastic motion of the two nominal contact points of a flexible wheelset for the contact element. */
-typedef struct vtg__vehicle_flex_contact {
-  const struct vtg_wheelset *ws; /* borrowed */
-  size_t n;                      /* 6 + N */
-  double omega0;                 /* nominal spin V / r0 (the system's beta is its perturbation) */
-  double cgy;                    /* lateral CG offset (geometric centre at y = -cgy from the CG) */
-  double pos[2][3];              /* contact points relative to the CG */
-  double *work;                  /* 2 n (owned) */
-} vtg__vehicle_flex_contact;
-int vtg__vehicle_flex_contact_init(vtg_context *ctx, vtg__vehicle_flex_contact *fc, const struct vtg_wheelset *ws,
-                                   double omega0, double cgy);
-void vtg__vehicle_flex_contact_free(vtg__vehicle_flex_contact *fc);
-/* Elastic displacement du (left xyz, right xyz; m) and elastic velocity extra (VTG_EXTRA_N per side; m/s) of
- * the contact points: the point kinematics of eq. 13 minus their rigid-body part. No allocation. */
-int vtg__vehicle_flex_contact_state(vtg__vehicle_flex_contact *fc, const double *q, const double *qd, double du[6],
-                                    double extra[6]);
-/* f (n values, overwritten) = generalized forces of the wheel loads load[12] of vtg_wheel_rail_evaluate
- * (about the geometric centre) applied at the nominal contact points. No allocation. */
-int vtg__vehicle_flex_contact_forces(const vtg__vehicle_flex_contact *fc, const double load[12], double *f);
 /* Rigid-body part of the wheelset DOFs, elastic modes and spin terms: the body, the modal block and the
  * markers are added by vtg__vehicle_add_car; this adds the spin-dependent forces of eq. 16 (gyroscopic,
  * centrifugal) with Omega = omega0 + beta', one callback per wheelset, channels wheelset<j>.axle_twist. */
@@ -128,38 +110,14 @@ void vtg__vehicle_flex_rotors_destroy(vtg__vehicle_flex_rotors *r);
 int vtg__vehicle_flex_marker(struct vtg_system_builder *b, const vtg__vehicle_car *car, int j, int point,
                              const char *name, double rx, double ry, double rz);
 
-/* Rigid wheelsets on a rigid ideal tangent track (src/vehicle/rigid_track.c). */
-struct vtg_wheel_rail;
-typedef struct vtg__vehicle_wheelset_contact {
-  struct vtg_wheel_rail *e; /* contact element of this wheelset (owned) */
-  double speed, r0, cgy;    /* running speed (m/s), rolling radius (m), lateral CG offset of the wheelset (m) */
-  vtg__vehicle_flex_contact flex; /* flexible wheelset (flex.ws NULL: rigid) */
-} vtg__vehicle_wheelset_contact;
-typedef struct vtg__vehicle_rigid_track {
-  vtg__vehicle_wheelset_contact ws[4];
-  double z_static; /* axle height (m, < 0: contact approach) at which a wheelset carries its static load */
-} vtg__vehicle_rigid_track;
-
-/* Add one wheel-rail callback element per wheelset (contact.* keys: profiles, normal and creep models) for
- * running at @p speed on a rigid ideal track, with stiffness hints from the linearised contact. The
- * returned object owns the contact elements and must outlive the built system; destroy it after the
- * system. Output channels wheel_rail<j>.<left|right>.<fx|fy|fz|normal> (N, forces on the wheelset).
- * The car rests in static equilibrium when every body's z equals (*out)->z_static. */
-/* The car's four wheel-rail elements from contact.wheel.profile / contact.rail.profile (a standard name or a
- * file path): one contact table built once and copied to the other wheelsets (src/vehicle/contacts.c).
- * On failure every out[j] is NULL. */
-int vtg__vehicle_make_contacts(vtg_context *ctx, const vtg_params *p, const char *func, struct vtg_wheel_rail *out[4]);
-/* The argument checks of vtg__vehicle_add_rigid_track / _slab_track (the message names func and the argument). */
-int vtg__vehicle_check_track_args(vtg_context *ctx, const char *func, const vtg_params *p, const void *b,
-                                  const void *car, const void *out, double speed, double wheel_radius, double cgy);
-
-int vtg__vehicle_add_rigid_track(vtg_context *ctx, const vtg_params *p, struct vtg_system_builder *b,
-                                 const vtg__vehicle_car *car, double speed, double wheel_radius, double cgy,
-                                 vtg__vehicle_rigid_track **out);
-void vtg__vehicle_rigid_track_destroy(vtg__vehicle_rigid_track *rt);
-/* Axle height (m, < 0) at which a wheelset centred on rigid rails carries @p load (N) in contact e. */
-int vtg__vehicle_contact_approach(struct vtg_wheel_rail *e, double load, double speed, double r0, double cgy,
-                                  double *z);
+/* The car's four wheelsets on the track through the public wheel-rail coupling (include/vtgear/coupling.h):
+ * wheelset<j> as element and channels wheel_rail<j>.<left|right>.<fx|fy|fz|normal> (N, forces on the wheelset),
+ * static wheel loads car->statics.wheel_*, on the slab track "track" (track.* keys, its irregularity) when slab,
+ * else on the rigid ideal track. The coupling must outlive the system; bind it after the build. */
+struct vtg_wheel_rail_coupling;
+int vtg__vehicle_add_coupling(vtg_context *ctx, const vtg_params *p, struct vtg_system_builder *b,
+                              const vtg__vehicle_car *car, int slab, double speed, double wheel_radius, double cgy,
+                              struct vtg_wheel_rail_coupling **out);
 
 /* The traction transmission of the four axles (src/vehicle/transmission.c). */
 struct vtg_gear_mesh;
@@ -194,66 +152,6 @@ int vtg__vehicle_transmission_counters(const vtg__vehicle_transmission *tr, int 
                                        size_t *back_contacts);
 /* Put the static mesh deflection into the pinion rotations of the start state q (n DOFs). */
 int vtg__vehicle_transmission_start(const vtg__vehicle_transmission *tr, double *q, size_t n);
-
-/* The wheelsets on the slab track (src/vehicle/slab_track.c). */
-struct vtg_track;
-struct vtg_irregularity;
-struct vtg_system;
-typedef struct vtg__vehicle_slab_track {
-  struct vtg_track *track;            /* the system's track (borrowed, set by vtg__vehicle_slab_track_bind) */
-  struct vtg_irregularity *irr;       /* owned, NULL for none */
-  struct vtg_wheel_rail *contact[4];  /* owned */
-  double speed, r0, cgy, x0[4];       /* running speed, rolling radius, wheelset CG offset, start x of the wheelsets */
-  size_t n_track, first;              /* the track's DOFs: a modal block starting at `first` */
-  size_t ws_first[4];                 /* first DOF of each wheelset */
-  size_t ws_n;                        /* DOFs per wheelset */
-  double *wf;                         /* ws_n: generalized contact forces of one flexible wheelset (workspace) */
-  vtg__vehicle_flex_contact flex[4];  /* flexible wheelsets (ws NULL: rigid) */
-  char *names;                        /* output channel names */
-  double z_rail_static;               /* mean static rail deflection under the wheels (m, < 0) */
-  double z_contact;                   /* static contact approach of a wheelset (m, < 0) */
-  /* the linearly-implicit creep update (slab_creep_implicit.c): workspaces, the rails' point mobility under each
-   * wheelset (left Y, Z, roll, then right) and where it was taken */
-  double *tw, *wz;                    /* n_track, ws_n (zeros) */
-  double mob[4][6], mob_x[4];
-  int mob_ok[4], rail_unit;           /* rail_unit: 1 / mass = 1 over the track block (-1: not yet known) */
-} vtg__vehicle_slab_track;
-
-/* Add the slab track (track.* keys, irregularity track.irregularity.*) under the car's wheelsets, with the
- * contact element (contact.* keys) of every wheelset; constant running speed. Output channels
- * wheel_rail<j>.<left|right>.<fx|fy|fz|normal>. Zhai's method only: the coupling component declares no stiffness
- * hints (use solver.dt of the track's cut-off, docs/solver.md). The object must outlive the system. */
-int vtg__vehicle_add_slab_track(vtg_context *ctx, const vtg_params *p, struct vtg_system_builder *b,
-                                const vtg__vehicle_car *car, double speed, double wheel_radius, double cgy,
-                                vtg__vehicle_slab_track **out);
-/* After vtg_system_build: find the system's track (the coupling component needs it). */
-int vtg__vehicle_slab_track_bind(vtg__vehicle_slab_track *st, struct vtg_system *sys);
-/* Static track deflection under the static wheel loads into q (n DOFs of the built system); sets
- * z_rail_static and z_contact: the car rests when every body's z is lowered by their sum. */
-int vtg__vehicle_slab_track_start(vtg__vehicle_slab_track *st, const vtg__vehicle_car *car, vtg_context *ctx,
-                                  double *q, size_t n);
-/* The creep damping's step limit on the slab track (src/vehicle/creep_step.c, docs/timestep.md).
- * _rate: the fast damping rate (1/s, dominant eigenvalue of d qdd / d qd of the built system sys at its static
- * start, design geometry) at npos wheel positions over one fastener bay into rate[]; the state is restored.
- * _check: for Zhai runs, the largest rate times solver.dt against 2 / (1 + 2 phi); above, VTG_E_UNSTABLE (message
- * naming dt, the rates and the limit), or a warning with solver.stability_check = warn; off skips. The step to use
- * goes to *dt_use: solver.dt, or with vehicle.run.dt_policy = creep_limit at most vehicle.run.dt_margin x the
- * limit, a whole number of steps per sample of vehicle.run.sample_rate (then checked, unless off). */
-int vtg__vehicle_slab_creep_rate(vtg__vehicle_slab_track *st, const vtg__vehicle_car *car, struct vtg_system *sys,
-                                 const vtg_params *p, double rate[], size_t npos);
-int vtg__vehicle_slab_creep_check(vtg__vehicle_slab_track *st, const vtg__vehicle_car *car,
-                                  struct vtg_system *sys, const vtg_params *p, double *dt_use);
-/* Move the track window with the car when needed (state transformed in place; restarts the integrator). */
-/* The generalized forces of wheelset j from a contact load (load[12] of vtg_wheel_rail_evaluate) into st->wf
- * (overwritten, ws_n values); fc: its flexible wheelset or NULL (slab_track.c). */
-int vtg__vehicle_slab_wheel_forces(vtg__vehicle_slab_track *st, vtg__vehicle_flex_contact *fc, const double load[12]);
-/* The slab coupling's linearly-implicit creep update (component.h, vtg__builder_component_implicit;
- * slab_creep_implicit.c). */
-struct vtg_component_eval;
-int vtg__vehicle_slab_implicit(void *self, vtg_context *ctx, const struct vtg_component_eval *ev,
-                               const double *inv_mass, double dt, double *qdd);
-int vtg__vehicle_slab_track_follow(vtg__vehicle_slab_track *st, struct vtg_system *sys, int *shifted);
-void vtg__vehicle_slab_track_destroy(vtg__vehicle_slab_track *st);
 
 /* The acceleration run (src/vehicle/acceleration.c). */
 struct vtg_traction;

@@ -6,14 +6,15 @@
 #include <stdio.h>
 #include <string.h>
 #include "vtgear/vtgear.h"
+#include "contact/coupling_internal.h"
 #include "vehicle/vehicle_internal.h"
 
 enum { FIXTURE_RIGID_TRACK = 0, FIXTURE_SLAB_TRACK = 1 };
 
 typedef struct {
   vtg_system *sys;
-  vtg__vehicle_rigid_track *rt; /* FIXTURE_RIGID_TRACK */
-  vtg__vehicle_slab_track *st;  /* FIXTURE_SLAB_TRACK */
+  vtg_wheel_rail_coupling *wr;  /* the wheelsets on the track (FIXTURE_*) */
+  double z_static;              /* static contact approach of a wheelset on undeflected rails (m, < 0) */
   vtg__vehicle_transmission *tr; /* NULL without transmission */
   vtg__vehicle_car car;
 } model;
@@ -35,13 +36,14 @@ static int fixture_build_with(vtg_context *ctx, const vtg_params *p, double spee
   memset(m, 0, sizeof *m);
   int rc = vtg_system_builder_create(ctx, p, &b);
   if (!rc) rc = vtg__vehicle_add_car(ctx, p, b, &in, r0, inertia, transmission, &m->car);
-  if (!rc && track == FIXTURE_SLAB_TRACK)
-    rc = vtg__vehicle_add_slab_track(ctx, p, b, &m->car, speed, r0, in.wheelset_cg_y, &m->st);
-  if (!rc && track == FIXTURE_RIGID_TRACK)
-    rc = vtg__vehicle_add_rigid_track(ctx, p, b, &m->car, speed, r0, in.wheelset_cg_y, &m->rt);
+  if (!rc)
+    rc = vtg__vehicle_add_coupling(ctx, p, b, &m->car, track == FIXTURE_SLAB_TRACK, speed, r0, in.wheelset_cg_y, &m->wr);
+  if (!rc)
+    rc = vtg_wheel_rail_coupling_contact_approach(m->wr, 0, m->car.statics.wheel_left + m->car.statics.wheel_right,
+                                                  &m->z_static);
   if (!rc && transmission) rc = vtg__vehicle_add_transmission(ctx, p, b, &m->car, &in, speed, r0, 1, &m->tr);
   if (!rc) rc = vtg_system_build(b, &m->sys);
-  if (!rc && m->st) rc = vtg__vehicle_slab_track_bind(m->st, m->sys);
+  if (!rc) rc = vtg_wheel_rail_coupling_bind(m->wr, m->sys);
   vtg_system_builder_destroy(b);
   if (rc) printf("  build failed: %s\n", vtg_context_last_message(ctx));
   return rc;
@@ -52,24 +54,17 @@ static int fixture_build(vtg_context *ctx, const vtg_params *p, double speed, in
   return fixture_build_with(ctx, p, speed, track, transmission, &FIXTURE_INPUTS, m);
 }
 
-/* Slab track: after vtg__vehicle_slab_track_start filled q, lower every vehicle body (the DOFs named *.z outside the
- * track) onto the statically deflected rails: contact approach + rail deflection. */
-static inline void fixture_lower_onto_slab(const model *m, double *q)
+/* Slab track: the track deflected under the static wheel loads and every vehicle body (the DOFs named *.z outside
+ * the track) lowered onto the deflected rails: contact approach + rail deflection; the lowering in *dz. */
+static inline int fixture_static_start(const model *m, double *q, double *dz)
 {
-  const size_t n = vtg_system_dof_count(m->sys);
-  const double dz = m->st->z_contact + m->st->z_rail_static;
-  for (size_t i = 0; i < n; ++i) {
-    const char *name = vtg_system_dof_name(m->sys, i);
-    size_t len = strlen(name);
-    if (strncmp(name, "track.", 6) && len > 2 && strcmp(name + len - 2, ".z") == 0) q[i] = dz;
-  }
+  return vtg_wheel_rail_coupling_static_start(m->wr, m->sys, q, vtg_system_dof_count(m->sys), dz);
 }
 
 static void fixture_destroy(model *m)
 {
   vtg_system_destroy(m->sys);
-  vtg__vehicle_rigid_track_destroy(m->rt);
-  vtg__vehicle_slab_track_destroy(m->st);
+  vtg_wheel_rail_coupling_destroy(m->wr);
   vtg__vehicle_transmission_destroy(m->tr);
   memset(m, 0, sizeof *m);
 }

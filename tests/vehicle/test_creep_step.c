@@ -1,4 +1,4 @@
-/* The creep-damping step limit of the slab-track runs (src/vehicle/creep_step.c, docs/timestep.md).
+/* The creep-damping step limit of the slab-track runs (src/contact/creep_step.c, docs/timestep.md).
  * 1. The closed form it rests on: Zhai's velocity update on a mass with a damper to the ground, v' = -(c/m) v,
  *    multiplies the velocity per step by the larger root of z^2 - (1 - (1 + phi) h) z - phi h = 0 (h = c dt/m),
  *    so it decays for h < 2 / (1 + 2 phi) and grows above (public API: one DOF, one linear damper).

@@ -1,4 +1,4 @@
-/* vehicle.run.dt_policy (src/vehicle/creep_step.c, run.c, docs/timestep.md): at 100 km/h the creep-damping step
+/* vehicle.run.dt_policy (src/contact/creep_step.c, run.c, docs/timestep.md): at 100 km/h the creep-damping step
  * limit of the slab track (3.9e-6 s with every torsion mode) is below the default dt of 1e-5 s. These checks are
  * of the explicit creep forces (contact.creep.implicit = off; with it on there is no creep limit: test_creep_implicit).
  * 1. fixed: the run is refused (VTG_E_UNSTABLE) and the message names the limit.

@@ -1,5 +1,5 @@
 /* The motor car (rigid wheelsets) running on a rigid ideal tangent track through the contact subsystem's
- * wheel-rail element (src/vehicle/rigid_track.c). White-box.
+ * wheel-rail element (src/contact/coupling_eval.c). White-box.
  *
  * References: Newton (the settled car carries its weight on the eight wheels, every acceleration small
  * at rest), and the requirement (docs/vehicle.md §6.0) of stable running (no hunting) at 350 km/h on tangent track: a
@@ -34,7 +34,7 @@ static void rest_state(const model *m, double *q)
   for (size_t i = 0; i < n; ++i) {
     const char *name = vtg_system_dof_name(m->sys, i);
     size_t len = strlen(name);
-    q[i] = (len > 2 && strcmp(name + len - 2, ".z") == 0) ? m->rt->z_static : 0.0;
+    q[i] = (len > 2 && strcmp(name + len - 2, ".z") == 0) ? m->z_static : 0.0;
   }
 }
 
@@ -86,9 +86,24 @@ int main(void)
   size_t n = vtg_system_dof_count(m.sys);
   double q[128], qdd[128];
   rest_state(&m, q);
-  printf("  static contact approach %.1f um\n", -1e6 * m.rt->z_static);
-  CHECK(m.rt->z_static < 0 && m.rt->z_static > -2e-4, "static approach between 0 and 200 um (%.1f um)",
-        -1e6 * m.rt->z_static);
+  printf("  static contact approach %.1f um\n", -1e6 * m.z_static);
+  CHECK(m.z_static < 0 && m.z_static > -2e-4, "static approach between 0 and 200 um (%.1f um)",
+        -1e6 * m.z_static);
+  { /* the coupling's static loads, from the built system, against the car's closed-form statics (statics.c): the
+     * axle loads agree to rounding; the left/right split to 1.4e-4, because the closed form puts the wheel loads at
+     * the nominal semi-span wheelset.contact.semi_span and the system at the contact points of the profiles */
+    double zero[128] = {0}, loads[8];
+    CHECK_STATUS(vtg_wheel_rail_coupling_static_loads(m.wr, m.sys, zero, n, loads), VTG_OK, ctx,
+                 "static wheel loads from the built system");
+    for (int j = 0; j < 4; ++j) {
+      CHECK_REL(loads[2 * j], m.car.statics.wheel_left, 2e-3, "static load of a left wheel = the car's statics");
+      CHECK_REL(loads[2 * j + 1], m.car.statics.wheel_right, 2e-3, "static load of a right wheel = the car's statics");
+    }
+    const double axle = m.car.statics.wheel_left + m.car.statics.wheel_right;
+    CHECK_REL(loads[0] + loads[1], axle, 1e-9, "axle load from the system = the car's statics");
+    printf("  wheelset 1 from the system: %.1f / %.1f N, closed form %.1f / %.1f N\n", loads[0], loads[1],
+           m.car.statics.wheel_left, m.car.statics.wheel_right);
+  }
   vtg_system_set_state(m.sys, 0.0, q, NULL);
   CHECK_STATUS(vtg_system_evaluate(m.sys, qdd), VTG_OK, ctx, "evaluate at rest");
   double wsum = 0.0;
@@ -210,21 +225,21 @@ int main(void)
   /* ---- error paths */
   vtg_system_builder *bb = NULL;
   vtg_system_builder_create(ctx, p, &bb);
-  vtg__vehicle_rigid_track *rt = NULL;
-  CHECK_STATUS(vtg__vehicle_add_rigid_track(ctx, p, bb, &m.car, -1.0, 0.46, 0.0, &rt), VTG_E_RANGE, ctx,
+  vtg_wheel_rail_coupling *wr = NULL;
+  CHECK_STATUS(vtg__vehicle_add_coupling(ctx, p, bb, &m.car, 0, -1.0, 0.46, 0.0, &wr), VTG_E_RANGE, ctx,
                "negative speed");
-  CHECK_STATUS(vtg__vehicle_add_rigid_track(ctx, p, bb, &m.car, V, NAN, 0.0, &rt), VTG_E_NONFINITE, ctx,
+  CHECK_STATUS(vtg__vehicle_add_coupling(ctx, p, bb, &m.car, 0, V, NAN, 0.0, &wr), VTG_E_NONFINITE, ctx,
                "NaN wheel radius");
-  CHECK_STATUS(vtg__vehicle_add_rigid_track(ctx, p, NULL, &m.car, V, 0.46, 0.0, &rt), VTG_E_INVALID_ARG, ctx,
+  CHECK_STATUS(vtg__vehicle_add_coupling(ctx, p, NULL, &m.car, 0, V, 0.46, 0.0, &wr), VTG_E_INVALID_ARG, ctx,
                "NULL builder");
   vtg_params *q2 = NULL;
   vtg_params_copy(p, &q2);
   vtg_params_set_text(q2, "contact.wheel.profile", "NOPROFILE");
-  CHECK(vtg__vehicle_add_rigid_track(ctx, q2, bb, &m.car, V, 0.46, 0.0, &rt) != VTG_OK && rt == NULL,
+  CHECK(vtg__vehicle_add_coupling(ctx, q2, bb, &m.car, 0, V, 0.46, 0.0, &wr) != VTG_OK && wr == NULL,
         "unknown wheel profile rejected (%s)", vtg_context_last_message(ctx));
   vtg_params_destroy(q2);
   vtg_system_builder_destroy(bb);
-  vtg__vehicle_rigid_track_destroy(NULL);
+  vtg_wheel_rail_coupling_destroy(NULL);
 
   fixture_destroy(&m);
   vtg_params_destroy(p);

@@ -1,4 +1,4 @@
-/* The motor car with its transmission on the slab track (src/vehicle/slab_track.c). White-box.
+/* The motor car with its transmission on the slab track (src/contact/coupling_eval.c). White-box.
  *
  * References: Newton (at the static start on the track deflected by the static wheel loads the eight
  * wheel-rail forces carry the weight; on the smooth track the mean wheel load stays the static one), the
@@ -49,21 +49,22 @@ static void check_coupling(vtg_context *ctx, model *m)
   }
   vtg_component_eval ev = {time, n, q, qd, NULL, f, NULL, out};
   CHECK_STATUS(e->ops->eval(e->self, ctx, &ev), VTG_OK, ctx, "coupling component evaluated alone");
-  const vtg__vehicle_slab_track *st = m->st;
+  const vtg_wheel_rail_coupling *st = m->wr;
+  const size_t first = st->rail.first, nt = st->rail.n;
   double p_gen = 0, p_rail = 0, fz_rail = 0, fz_wheel = 0, scale = 0;
-  for (size_t i = 0; i < st->n_track; ++i) p_gen += (f[st->first + i] - 1.0) * qd[st->first + i];
+  for (size_t i = 0; i < nt; ++i) p_gen += (f[first + i] - 1.0) * qd[first + i];
   for (int j = 0; j < 4; ++j) {
-    const double x = st->x0[j] + st->speed * time + q[st->ws_first[j]];
-    fz_wheel += f[st->ws_first[j] + 2] - 1.0;
+    const double x = st->ws[j].x0 + st->speed * time + q[st->ws[j].first];
+    fz_wheel += f[st->ws[j].first + 2] - 1.0;
     for (int s = 0; s < 2; ++s) {
       double ev8[VTG_TRACK_EVAL_COUNT], o[VTG_CO_N], fy = 0, fz = 0, mx = 0;
       for (int k = 0; k < 2; ++k)
-        if (vtg_wheel_rail_contact(st->contact[j], s, k, o) == VTG_OK) {
+        if (vtg_wheel_rail_contact(st->ws[j].e, s, k, o) == VTG_OK) {
           fy += o[VTG_CO_RAIL_FY];
           fz += o[VTG_CO_RAIL_FZ];
           mx += o[VTG_CO_RAIL_MX];
         }
-      vtg_track_rail_eval(st->track, q + st->first, qd + st->first, st->n_track, s, x, ev8);
+      vtg_track_rail_eval(st->track, q + first, qd + first, nt, s, x, ev8);
       p_rail += fy * ev8[VTG_TRACK_EVAL_YDOT] + fz * ev8[VTG_TRACK_EVAL_ZDOT] + mx * ev8[VTG_TRACK_EVAL_PHIDOT];
       scale += fabs(fy * ev8[VTG_TRACK_EVAL_YDOT]) + fabs(fz * ev8[VTG_TRACK_EVAL_ZDOT]) +
                fabs(mx * ev8[VTG_TRACK_EVAL_PHIDOT]);
@@ -93,12 +94,11 @@ static size_t run(vtg_context *ctx, const vtg_params *p, model *m, double settle
 {
   size_t n = vtg_system_dof_count(m->sys);
   double *q = calloc(n, sizeof *q);
-  if (vtg__vehicle_slab_track_start(m->st, &m->car, ctx, q, n)) {
+  if (fixture_static_start(m, q, NULL)) {
     printf("  start: %s\n", vtg_context_last_message(ctx));
     free(q);
     return 0;
   }
-  fixture_lower_onto_slab(m, q);
   vtg__vehicle_transmission_start(m->tr, q, n);
   vtg_system_set_state(m->sys, 0.0, q, NULL);
   free(q);
@@ -128,7 +128,7 @@ static size_t run(vtg_context *ctx, const vtg_params *p, model *m, double settle
   int rc = VTG_OK;
   for (size_t k = 0; !rc && k < ns + nr; ++k) {
     int sh = 0;
-    if ((rc = vtg__vehicle_slab_track_follow(m->st, m->sys, &sh))) break;
+    if ((rc = vtg_wheel_rail_coupling_follow(m->wr, m->sys, &sh))) break;
     *shifts += sh;
     if (k < ns) rc = vtg_integrator_advance(it, chunk, chunk, 0, NULL, NULL, 0, NULL);
     else {
@@ -192,14 +192,14 @@ int main(void)
   CHECK_STATUS(build(ctx, p, V, &m), VTG_OK, ctx, "car with transmission on the slab track, 300 km/h");
   if (!m.sys) return vtg_test_done();
   size_t n = vtg_system_dof_count(m.sys);
-  printf("  %zu DOFs (track %zu)\n", n, m.st->n_track);
-  double *q = calloc(n, sizeof *q), *qdd = calloc(n, sizeof *qdd);
-  CHECK_STATUS(vtg__vehicle_slab_track_start(m.st, &m.car, ctx, q, n), VTG_OK, ctx, "static start on the track");
-  printf("  static rail deflection under the wheels %.3f mm, contact approach %.1f um\n", -1e3 * m.st->z_rail_static,
-         -1e6 * m.st->z_contact);
-  CHECK(m.st->z_rail_static < -1e-4 && m.st->z_rail_static > -2e-3,
-        "static rail deflection under a 64 kN wheel between 0.1 and 2 mm (%.3f mm)", -1e3 * m.st->z_rail_static);
-  fixture_lower_onto_slab(&m, q);
+  printf("  %zu DOFs (track %zu)\n", n, m.wr->rail.n);
+  double *q = calloc(n, sizeof *q), *qdd = calloc(n, sizeof *qdd), dz = 0.0;
+  CHECK_STATUS(fixture_static_start(&m, q, &dz), VTG_OK, ctx, "static start on the track");
+  const double z_rail_static = dz - m.z_static; /* the lowering = rail deflection + contact approach */
+  printf("  static rail deflection under the wheels %.3f mm, contact approach %.1f um\n", -1e3 * z_rail_static,
+         -1e6 * m.z_static);
+  CHECK(z_rail_static < -1e-4 && z_rail_static > -2e-3,
+        "static rail deflection under a 64 kN wheel between 0.1 and 2 mm (%.3f mm)", -1e3 * z_rail_static);
   vtg__vehicle_transmission_start(m.tr, q, n);
   vtg_system_set_state(m.sys, 0.0, q, NULL);
   CHECK_STATUS(vtg_system_evaluate(m.sys, qdd), VTG_OK, ctx, "evaluate at the static start");
@@ -282,12 +282,12 @@ int main(void)
   /* ---- error paths */
   vtg_system_builder *bb = NULL;
   vtg_system_builder_create(ctx, p, &bb);
-  vtg__vehicle_slab_track *st = NULL;
-  CHECK_STATUS(vtg__vehicle_add_slab_track(ctx, p, bb, NULL, V, 0.46, 0.0, &st), VTG_E_INVALID_ARG, ctx, "NULL car");
-  CHECK_STATUS(vtg__vehicle_add_slab_track(ctx, p, bb, &m.car, -V, 0.46, 0.0, &st), VTG_E_RANGE, ctx, "negative speed");
-  CHECK_STATUS(vtg__vehicle_add_slab_track(ctx, p, bb, &m.car, V, 0.46, NAN, &st), VTG_E_NONFINITE, ctx, "NaN offset");
+  vtg_wheel_rail_coupling *st = NULL;
+  CHECK_STATUS(vtg__vehicle_add_coupling(ctx, p, bb, NULL, 1, V, 0.46, 0.0, &st), VTG_E_INVALID_ARG, ctx, "NULL car");
+  CHECK_STATUS(vtg__vehicle_add_coupling(ctx, p, bb, &m.car, 1, -V, 0.46, 0.0, &st), VTG_E_RANGE, ctx, "negative speed");
+  CHECK_STATUS(vtg__vehicle_add_coupling(ctx, p, bb, &m.car, 1, V, 0.46, NAN, &st), VTG_E_NONFINITE, ctx, "NaN offset");
   vtg_system_builder_destroy(bb);
-  vtg__vehicle_slab_track_destroy(NULL);
+  vtg_wheel_rail_coupling_destroy(NULL);
   vtg_params_destroy(p);
   vtg_context_destroy(ctx);
   return vtg_test_done();

@@ -51,9 +51,9 @@ static size_t run(vtg_context *ctx, const vtg_params *p, model *m, double settle
   for (size_t i = 0; i < n; ++i) {
     const char *name = vtg_system_dof_name(m->sys, i);
     size_t len = strlen(name);
-    q[i] = (len > 2 && strcmp(name + len - 2, ".z") == 0 && strncmp(name, "pinion", 6) != 0) ? m->rt->z_static : 0.0;
+    q[i] = (len > 2 && strcmp(name + len - 2, ".z") == 0 && strncmp(name, "pinion", 6) != 0) ? m->z_static : 0.0;
   }
-  for (int j = 0; j < 4; ++j) q[m->tr->drive[j].dof_pinion_z] = m->rt->z_static;
+  for (int j = 0; j < 4; ++j) q[m->tr->drive[j].dof_pinion_z] = m->z_static;
   vtg__vehicle_transmission_start(m->tr, q, n);
   vtg_system_set_state(m->sys, 0.0, q, NULL);
   vtg_integrator *it = NULL;
@@ -133,7 +133,7 @@ static void roll_check(vtg_context *ctx, const vtg_params *p, double V, double d
       for (size_t i = 0; i < n && n <= 256; ++i) {
         const char *name = vtg_system_dof_name(m.sys, i);
         size_t len = strlen(name);
-        q[i] = (len > 2 && strcmp(name + len - 2, ".z") == 0) ? m.rt->z_static : 0.0;
+        q[i] = (len > 2 && strcmp(name + len - 2, ".z") == 0) ? m.z_static : 0.0;
       }
       vtg__vehicle_transmission_start(m.tr, q, n);
       q[iphi] = 1e-4;

@@ -1,4 +1,5 @@
-/* The step limit that the damping of the wheel-rail creep forces sets on the slab track (docs/timestep.md).
+/* The step limit that the damping of the wheel-rail creep forces sets on the slab track (docs/timestep.md), for
+ * the wheel-rail coupling (include/vtgear/coupling.h): vtg_wheel_rail_coupling_creep_rate and _creep_check.
  *
  * The creep forces are viscous in the slip velocity (Kalker's linear theory behind Wang et al. eq. 11:
  * F_y = -f22 eta, eta = (v_wheel - v_rail) / V), so each contact is a damper of about f22 / V = 1e5 N s/m at
@@ -26,9 +27,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "contact/coupling_internal.h"
 #include "core/internal.h"
 #include "params/param_def.h"
-#include "vehicle/vehicle_internal.h"
 #include "vtgear/system.h"
 #include "vtgear/track.h"
 
@@ -71,18 +72,19 @@ static int velocity_rate(vtg_system *sys, double t, const double *q, const doubl
 }
 
 /* q with every wheelset lowered by the change of the rail deflection under it from x to x + dx */
-static int shift_wheels(const vtg__vehicle_slab_track *st, const vtg__vehicle_car *car, const double *q0,
-                        const double *qd0, double t0, double dx, double *q, size_t n)
+static int shift_wheels(const vtg_wheel_rail_coupling *c, const double *q0, const double *qd0, double t0, double dx,
+                        double *q, size_t n)
 {
   memcpy(q, q0, n * sizeof *q);
-  for (int j = 0; j < 4; ++j) {
-    const size_t wz = car->wheelset[j] + 2;
-    const double x = st->x0[j] + st->speed * t0 + q0[car->wheelset[j]];
+  for (size_t j = 0; j < c->nws; ++j) {
+    const size_t wz = c->ws[j].first + 2;
+    const double x = c->ws[j].x0 + c->speed * t0 + q0[c->ws[j].first];
     double dz = 0.0;
     for (int s = 0; s < 2; ++s)
       for (int e = 0; e < 2; ++e) {
         double ev[VTG_TRACK_EVAL_COUNT];
-        int rc = vtg_track_rail_eval(st->track, q0 + st->first, qd0 + st->first, st->n_track, s, x + (e ? dx : 0.0), ev);
+        int rc = vtg_track_rail_eval(c->track, q0 + c->rail.first, qd0 + c->rail.first, c->rail.n, s,
+                                     x + (e ? dx : 0.0), ev);
         if (rc) return rc;
         dz += (e ? 0.5 : -0.5) * ev[VTG_TRACK_EVAL_Z];
       }
@@ -91,13 +93,14 @@ static int shift_wheels(const vtg__vehicle_slab_track *st, const vtg__vehicle_ca
   return VTG_OK;
 }
 
-int vtg__vehicle_slab_creep_rate(vtg__vehicle_slab_track *st, const vtg__vehicle_car *car, vtg_system *sys,
-                                 const vtg_params *p, double rate[], size_t npos)
+int vtg_wheel_rail_coupling_creep_rate(vtg_wheel_rail_coupling *c, vtg_system *sys, const vtg_params *p, double rate[],
+                                       size_t npos)
 {
-  static const char *func = "vtg__vehicle_slab_creep_rate";
+  static const char *func = "vtg_wheel_rail_coupling_creep_rate";
   vtg_context *ctx = sys ? vtg_system_context(sys) : NULL;
-  if (!st || !car || !sys || !p || !rate || npos == 0) return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: NULL argument", func);
-  if (!st->track) return vtg__fail(ctx, VTG_E_STATE, "%s: the slab track is not bound to a system", func);
+  if (!c || !sys || !p || !rate || npos == 0) return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: NULL argument", func);
+  if (c->rail_kind != VTG__RAIL_SLAB || !c->track)
+    return vtg__fail(ctx, VTG_E_STATE, "%s: the wheelsets are not on a slab track bound to a system", func);
   double bay = 0.0;
   int rc = vtg__param_get(p, "track.fastener.spacing", &bay);
   if (rc) return vtg__fail(ctx, rc, "%s: cannot read track.fastener.spacing", func);
@@ -106,48 +109,52 @@ int vtg__vehicle_slab_creep_rate(vtg__vehicle_slab_track *st, const vtg__vehicle
   if (!buf) return VTG_E_NOMEM;
   double *q0 = buf, *qd0 = buf + n, *q = buf + 2 * n, *v = buf + 3 * n, *w = buf + 4 * n, t0 = 0.0;
   rc = vtg_system_get_state(sys, &t0, q0, qd0);
-  struct vtg_irregularity *irr = st->irr;
-  st->irr = NULL; /* on the design geometry: the static start does not include the irregularity either */
+  struct vtg_irregularity *irr = c->irr;
+  c->irr = NULL; /* on the design geometry: the static start does not include the irregularity either */
   for (size_t i = 0; i < n; ++i) v[i] = 1.0 + 0.5 * sin(1.7 * (double)i); /* any start with all DOFs in it */
   for (size_t k = 0; k < npos && !rc; ++k) {
     const double dx = bay * (double)k / (double)npos;
     int decays = 1;
-    if ((rc = shift_wheels(st, car, q0, qd0, t0, dx, q, n))) break;
-    if ((rc = velocity_rate(sys, t0 + dx / st->speed, q, qd0, v, w, &rate[k], &decays))) break;
+    if ((rc = shift_wheels(c, q0, qd0, t0, dx, q, n))) break;
+    if ((rc = velocity_rate(sys, t0 + dx / c->speed, q, qd0, v, w, &rate[k], &decays))) break;
     if (!decays) rate[k] = 0.0; /* a growing direction is not a damping rate (none seen) */
   }
-  st->irr = irr;
+  c->irr = irr;
   int rc2 = vtg_system_set_state(sys, t0, q0, qd0);
   vtg__free(buf);
   return rc ? rc : rc2;
 }
 
-int vtg__vehicle_slab_creep_check(vtg__vehicle_slab_track *st, const vtg__vehicle_car *car, vtg_system *sys,
-                                  const vtg_params *p, double *dt_use)
+int vtg_wheel_rail_coupling_creep_check(vtg_wheel_rail_coupling *c, vtg_system *sys, const vtg_params *p,
+                                        const vtg_creep_step_policy *policy, double *dt_use)
 {
-  static const char *func = "vtg_vehicle_run_create";
+  static const char *func = "vtg_wheel_rail_coupling_creep_check";
   vtg_context *ctx = sys ? vtg_system_context(sys) : NULL;
-  double integ = 0, check = 0, phi = 0, dt = 0, policy = 0, margin = 0, srate = 0, impl = 0, rate[NPOS];
+  if (!c || !sys || !p) return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: NULL argument", func);
+  double integ = 0, check = 0, phi = 0, dt = 0, impl = 0, rate[NPOS];
   int rc = vtg__param_get(p, "solver.integrator", &integ);
   if (!rc) rc = vtg__param_get(p, "solver.stability_check", &check);
   if (!rc) rc = vtg__param_get(p, "solver.zhai_phi", &phi);
   if (!rc) rc = vtg__param_get(p, "solver.dt", &dt);
-  if (!rc) rc = vtg__param_get(p, "vehicle.run.dt_policy", &policy);
-  if (!rc) rc = vtg__param_get(p, "vehicle.run.dt_margin", &margin);
-  if (!rc) rc = vtg__param_get(p, "vehicle.run.sample_rate", &srate);
   if (!rc) rc = vtg__param_get(p, "contact.creep.implicit", &impl);
   if (rc) return vtg__fail(ctx, rc, "%s: cannot read the solver keys of the creep step check", func);
   if (!dt_use) return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: NULL step output", func);
   *dt_use = dt;
-  const int adapt = policy == 1.0; /* choice 1 = creep_limit */
+  const int adapt = policy && policy->adapt;
+  const double margin = adapt ? policy->margin : 1.0, srate = adapt ? policy->sample_rate : 0.0;
+  if (adapt && !(margin > 0.0 && margin <= 1.0 && srate > 0.0 && isfinite(srate)))
+    return vtg__fail(ctx, VTG_E_INVALID_ARG, "%s: policy margin %g (0..1] and sample rate %g Hz (> 0)", func, margin,
+                     srate);
+  if (c->rail_kind != VTG__RAIL_SLAB) return VTG_OK;
   if (integ != 0.0 || (check == 2.0 && !adapt)) return VTG_OK; /* choice 0 = zhai; stability_check 2 = off */
   if (impl == 1.0) {
     /* contact.creep.implicit = on: the implicit update bounds the creep damping's share of the rate by
      * contact.creep.implicit_target / dt (docs/timestep.md §8), so no probe; the step stays solver.dt */
-    vtg__log(ctx, VTG_LOG_INFO, "%s: contact.creep.implicit = on: no creep-damping step limit probe, dt = %.4g s", func, dt);
+    vtg__log(ctx, VTG_LOG_INFO, "%s: contact.creep.implicit = on: no creep-damping step limit probe, dt = %.4g s",
+             func, dt);
     return VTG_OK;
   }
-  if ((rc = vtg__vehicle_slab_creep_rate(st, car, sys, p, rate, NPOS))) return rc;
+  if ((rc = vtg_wheel_rail_coupling_creep_rate(c, sys, p, rate, NPOS))) return rc;
   double lmin = INFINITY, lmax = 0.0;
   for (int k = 0; k < NPOS; ++k) {
     lmin = fmin(lmin, rate[k]);
@@ -157,11 +164,11 @@ int vtg__vehicle_slab_creep_check(vtg__vehicle_slab_track *st, const vtg__vehicl
    * lim / lmax, while the bay average of the growth would allow 10-15 % more (docs/timestep.md). */
   const double lim = 2.0 / (1.0 + 2.0 * phi);
   if (adapt && lmax * dt > margin * lim) {
-    /* dt_policy = creep_limit: margin x the limit, rounded down to a whole number of steps per sample so that
-     * the recorder keeps vehicle.run.sample_rate exactly (run.c: decimation = 1 / (rate dt)) */
+    /* policy adapt (the runs' vehicle.run.dt_policy = creep_limit): margin x the limit, rounded down to a whole
+     * number of steps per sample so that a recorder keeps the sample rate exactly (decimation = 1 / (rate dt)) */
     const double steps = ceil(1.0 / (srate * margin * lim / lmax));
     vtg__log(ctx, VTG_LOG_INFO,
-             "%s: vehicle.run.dt_policy = creep_limit: dt %.4g s -> %.4g s (%.3g x the creep-damping limit %.4g s, "
+             "%s: step policy creep_limit: dt %.4g s -> %.4g s (%.3g x the creep-damping limit %.4g s, "
              "%.0f steps per sample)", func, dt, 1.0 / (srate * steps), margin, lim / lmax, steps);
     dt = 1.0 / (srate * steps);
     *dt_use = dt;
@@ -172,7 +179,7 @@ int vtg__vehicle_slab_creep_check(vtg__vehicle_slab_track *st, const vtg__vehicl
            "%s: solver.dt = %.4g s against the creep damping of the wheels on the slab track's rail modes: fast "
            "rate %.4g..%.4g 1/s over a fastener bay at %.4g m/s, rate*dt up to %.3g (Zhai's limit %.3g for "
            "phi = %g: dt <= %.4g s)",
-           func, dt, lmin, lmax, st->speed, lmax * dt, lim, phi, lim / lmax);
+           func, dt, lmin, lmax, c->speed, lmax * dt, lim, phi, lim / lmax);
   if (lmax * dt <= lim) {
     vtg__log(ctx, VTG_LOG_INFO, "%s", msg);
     return VTG_OK;

@@ -1,0 +1,12 @@
+# Built inside the libvtgear tree, or copied out and built on its own against an installed library:
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<prefix> && cmake --build build     (examples/README.md)
+if(NOT TARGET vtgear::vtgear)
+  cmake_minimum_required(VERSION 3.18)
+  project(vtgear_example_custom_vehicle C)
+  find_package(vtgear REQUIRED)
+  find_library(MATH_LIBRARY m)
+endif()
+foreach(ex quarter_car_slab powered_bogie)
+  add_executable(example_${ex} ${ex}.c)
+  target_link_libraries(example_${ex} PRIVATE vtgear::vtgear ${MATH_LIBRARY})
+endforeach()
