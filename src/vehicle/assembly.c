@@ -258,6 +258,18 @@ static int add_bodies(asm_ctx *a, car_params *P, const vtg__vehicle_static_input
   return VTG_OK;
 }
 
+/* One secondary damper (yaw or lateral) between the markers a->name and a->other, element a->el, by
+ * vehicle.secondary.damper_law: S1's force-velocity table in series with its end mounts (series_k), the
+ * Maxwell approximation (linear c = f1/v1 in series with series_k), or the table alone. */
+static int add_secondary_damper(vtg_system_builder *b, const car_params *P, const asm_ctx *a, int dir, size_t n,
+                                const double *v, const double *f, double c_linear, double series_k)
+{
+  if (P->series_pwl)
+    return vtg_system_builder_add_maxwell_pwl_damper(b, a->el, a->name, a->other, dir, n, v, f, series_k);
+  if (P->maxwell) return vtg_system_builder_add_maxwell_damper(b, a->el, a->name, a->other, dir, c_linear, series_k);
+  return vtg_system_builder_add_pwl_damper(b, a->el, a->name, a->other, dir, n, v, f);
+}
+
 /* The secondary suspension of bogie i (0, 1): air springs, vertical, yaw and lateral dampers, bump stop,
  * traction rod, anti-roll bar. */
 static int add_secondary(asm_ctx *a, const car_params *P, const vtg__vehicle_static_loads *st, int i)
@@ -301,15 +313,9 @@ static int add_secondary(asm_ctx *a, const car_params *P, const vtg__vehicle_sta
                                             P->yaw_damper_z - P->bogie_cg_height)))
       return rc;
     snprintf(a->el, sizeof a->el, "yaw_damper%d.%s", i + 1, side);
-    if (P->series_pwl)
-      rc = vtg_system_builder_add_maxwell_pwl_damper(b, a->el, a->name, a->other, VTG_DIR_X, P->n_yaw, P->yaw_v,
-                                                     P->yaw_f, P->yaw_series_k);
-    else if (P->maxwell)
-      rc = vtg_system_builder_add_maxwell_damper(b, a->el, a->name, a->other, VTG_DIR_X, P->yaw_f1 / P->yaw_v1,
-                                                 P->yaw_series_k);
-    else
-      rc = vtg_system_builder_add_pwl_damper(b, a->el, a->name, a->other, VTG_DIR_X, P->n_yaw, P->yaw_v, P->yaw_f);
-    if (rc) return rc;
+    if ((rc = add_secondary_damper(b, P, a, VTG_DIR_X, P->n_yaw, P->yaw_v, P->yaw_f, P->yaw_f1 / P->yaw_v1,
+                                   P->yaw_series_k)))
+      return rc;
   }
   /* lateral damper, bump stop, traction rod at the bogie centre line */
   snprintf(a->name, sizeof a->name, "carbody.lateral%d", i + 1);
@@ -320,16 +326,10 @@ static int add_secondary(asm_ctx *a, const car_params *P, const vtg__vehicle_sta
     return rc;
   if (P->lateral_damper_count > 0) {
     snprintf(a->el, sizeof a->el, "lateral_damper%d", i + 1);
-    if (P->series_pwl)
-      rc = vtg_system_builder_add_maxwell_pwl_damper(b, a->el, a->name, a->other, VTG_DIR_Y, P->n_lat, P->lat_v,
-                                                     P->lat_f, P->lat_series_k * P->lateral_damper_count);
-    else if (P->maxwell)
-      rc = vtg_system_builder_add_maxwell_damper(b, a->el, a->name, a->other, VTG_DIR_Y,
-                                                 P->lateral_damper_count * P->lat_f1 / P->lat_v1,
-                                                 P->lat_series_k * P->lateral_damper_count);
-    else
-      rc = vtg_system_builder_add_pwl_damper(b, a->el, a->name, a->other, VTG_DIR_Y, P->n_lat, P->lat_v, P->lat_f);
-    if (rc) return rc;
+    if ((rc = add_secondary_damper(b, P, a, VTG_DIR_Y, P->n_lat, P->lat_v, P->lat_f,
+                                   P->lateral_damper_count * P->lat_f1 / P->lat_v1,
+                                   P->lat_series_k * P->lateral_damper_count)))
+      return rc;
   }
   snprintf(a->name, sizeof a->name, "carbody.stopper%d", i + 1);
   snprintf(a->other, sizeof a->other, "%s.stopper", bog);
