@@ -7,7 +7,9 @@ set -u
 src=${1:?usage: standalone_guard.sh SOURCE_DIR}
 cd "$src" || exit 2
 self=tests/repo/standalone_guard.sh
-outside='\.\./shared|VTG_SHARED_DIR|formulas\.md|STYLE\.md|paper-redacted'
+# The patterns are assembled from pieces so that this file does not match them itself either.
+dot='\.'
+outside="${dot}${dot}/shared|VTG_SHARED_DIR|formulas${dot}md|STYLE${dot}md|paper-redacted"
 tracker='\bissues? #?[0-9]'
 pass=0; fail=0
 report() { # $1 = label, $2 = file of hits
