@@ -6,7 +6,10 @@
  *   convergence_track            the study of the defaults (docs/track.md, "Convergence study")
  *   convergence_track reduced    the reduced tracks of the coupled run's default case (shear branches dropped):
  *                                fewer rail modes against the full modal track of that case and against a
- *                                converged reference (docs/performance.md, "A cheaper track") */
+ *                                converged reference (docs/performance.md, "A cheaper track")
+ *   convergence_track window     shorter windows for the coupled run: the receptances at the wheel that comes
+ *                                nearest to a window end, against a 24-slab window (docs/performance.md,
+ *                                "A shorter window") */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -117,6 +120,63 @@ static int reduced_study(vtg_context *ctx)
   return 0;
 }
 
+/* vertical and head-lateral receptances of the default case's track on a window of `slabs` slabs starting at
+ * x0 (a whole number of slab pitches, so the layout is the same), at the fastener x and the mid-span after it */
+static int window_receptance(vtg_context *ctx, int slabs, double x0, double x, double *re, double *im)
+{
+  char a[64], b[64];
+  snprintf(a, sizeof a, "track.window_slabs=%d", slabs);
+  snprintf(b, sizeof b, "track.window_start=%.17g", x0);
+  const char *set[] = {a, b};
+  vtg_params *p = NULL;
+  vtg_track *t = NULL;
+  int rc = vtg_params_create(ctx, &p);
+  if (!rc) rc = vtg_params_assign(p, "track.rail.shear_branch=dropped");
+  for (int i = 0; !rc && i < 2; ++i) rc = vtg_params_assign(p, set[i]);
+  if (!rc) rc = vtg_track_create(ctx, p, &t);
+  double xs[4] = {x, x + 0.325, x, x + 0.325};
+  int dirs[4] = {VTG_TRACK_VERTICAL, VTG_TRACK_VERTICAL, VTG_TRACK_LATERAL_HEAD, VTG_TRACK_LATERAL_HEAD};
+  if (!rc) rc = vtg_track_receptance(t, 4, xs, dirs, NF, freq, re, im);
+  if (rc) fprintf(stderr, "convergence_track: %s\n", vtg_context_last_message(ctx));
+  vtg_track_destroy(t);
+  vtg_params_destroy(p);
+  return rc;
+}
+
+/* The coupled run keeps the loads' centre within half a slab pitch of the window centre (docs/track.md, "Runs of
+ * any length") and the motor car's wheels span 20 m, so the outermost wheel comes within
+ * 3.25 (N - 1) - 10 m of an end of an N-slab window. The receptances there against a 24-slab window. */
+static int window_study(vtg_context *ctx)
+{
+  static double rre[4 * NF], rim[4 * NF], re[4 * NF], im[4 * NF];
+  const double pitch = 6.5, spacing = 0.65;
+  const int ns[] = {7, 8, 9, 10, 12};
+  printf("shorter windows (default case's track, shear branches dropped); %d frequencies 50-5000 Hz\n", NF);
+  printf("at the fastener nearest the window's end that the outermost wheel reaches, and the mid-span after it;\n"
+         "|H - H_ref| / |H_ref| against a 24-slab window at the same place: max to 2.5 kHz, max to 5 kHz, median\n");
+  printf("%6s %9s | %-26s %-26s %-26s %-26s\n", "slabs", "end_m", "vertical fastener", "vertical mid-span",
+         "head lateral fastener", "head lateral mid-span");
+  for (size_t c = 0; c < sizeof ns / sizeof ns[0]; ++c) {
+    const double d = 0.5 * pitch * (ns[c] - 1) - 10.0;
+    const double x = floor(d / spacing) * spacing;
+    if (window_receptance(ctx, 24, -8.0 * pitch, x, rre, rim) || window_receptance(ctx, ns[c], 0.0, x, re, im))
+      return 1;
+    printf("%6d %9.2f |", ns[c], x);
+    for (int p = 0; p < 4; ++p) print_errors(re, im, rre, rim, p);
+    /* where the head-lateral mid-span difference peaks */
+    int at = 0;
+    double worst = 0.0;
+    for (int i = 0; i < NF; ++i) {
+      const int k = 3 * NF + i;
+      const double e = hypot(re[k] - rre[k], im[k] - rim[k]) / hypot(rre[k], rim[k]);
+      if (e > worst) worst = e, at = i;
+    }
+    printf(" head lateral mid-span peak at %.0f Hz\n", freq[at]);
+    fflush(stdout);
+  }
+  return 0;
+}
+
 int main(int argc, char **argv)
 {
   vtg_context *ctx = NULL;
@@ -124,6 +184,11 @@ int main(int argc, char **argv)
   for (int i = 0; i < NF; ++i) freq[i] = 50.0 * pow(100.0, i / (NF - 1.0));
   if (argc > 1 && strcmp(argv[1], "reduced") == 0) {
     int rc = reduced_study(ctx);
+    vtg_context_destroy(ctx);
+    return rc;
+  }
+  if (argc > 1 && strcmp(argv[1], "window") == 0) {
+    int rc = window_study(ctx);
     vtg_context_destroy(ctx);
     return rc;
   }
