@@ -18,11 +18,17 @@
  * Every rail torsion mode is kept (track.rail.modes_torsion from the cut-off, 1433): 400 modes would keep the
  * summary within 0.63 % and raise the creep limit to 2.7e-5 s, but leave the rail head's lateral receptance
  * 2-3 times off above 2 kHz, and even 1000 modes 17-22 % off below 2.5 kHz (docs/track.md, "Torsion modes of
- * the coupled run"). */
+ * the coupled run").
+ * The calculation window is 10 slabs (65 m) instead of the registry's 12: the outermost wheel then comes within
+ * 18.85 m of a window end, where the vertical and head-lateral receptances stay within 1.4 % (8.5 % at one
+ * head-lateral anti-resonance at mid-span, 476 Hz) of a 24-slab window, inside the bounds that the modal
+ * truncation itself keeps; every summary figure within 0.04 % of the 12-slab window at 100-350 km/h with both
+ * wheelset models; 17 % less CPU per step (docs/performance.md, "A shorter window"). */
 static const char *const DEFAULT_CASE[] = {"vehicle.run.speed=83.33333333333333", "gear.pinion.eccentricity=1e-4",
                                            "track.irregularity.spectrum=chinese-hsr",
                                            "track.roughness.spectrum=sato", "wheelset.model=flexible",
-                                           "track.rail.shear_branch=dropped", "solver.dt=1.25e-5"};
+                                           "track.rail.shear_branch=dropped", "solver.dt=1.25e-5",
+                                           "track.window_slabs=10", "track.window_start=-32.5"};
 
 static const char *const SUMMARY[] = {
   "speed_kmh", "pinion_eccentricity_m", "gear_eccentricity_m", "duration_s", "dt_s", "bogie_lat_acc_rms_g",
