@@ -16,4 +16,12 @@
 #define VTG__CLONES
 #endif
 
+/* 4 doubles per vector, loaded unaligned: running sums in 4 lanes written out in the code. In the AVX2 clone one
+ * ymm register per vector, in the baseline clone two SSE2 halves: the same lane arithmetic, so the results do not
+ * depend on the CPU. Macros, not functions: a 32-byte vector argument or return changes the ABI of the baseline
+ * clone. */
+typedef double vtg__v4d __attribute__((vector_size(32), aligned(8), may_alias));
+#define VTG__LD4(p) (*(const vtg__v4d *)(p))
+#define VTG__TOTAL4(a) (((a)[0] + (a)[2]) + ((a)[1] + (a)[3]))
+
 #endif

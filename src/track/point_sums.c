@@ -2,15 +2,11 @@
 #include "track/point_sums.h"
 #include "core/clones.h"
 
-/* 4 doubles per vector, loaded unaligned: running sums in 4 lanes. Two clones (core/clones.h): AVX2 (one ymm
- * register per vector) and baseline x86-64 (GCC splits each vector into two SSE2 halves), the same lane
- * arithmetic, so the results do not depend on the CPU. */
-typedef double v4d __attribute__((vector_size(32), aligned(8), may_alias));
+/* running sums in 4 lanes, two clones (core/clones.h) */
+typedef vtg__v4d v4d;
 #define CLONES VTG__CLONES
-
-/* macros, not functions: a 32-byte vector argument or return changes the ABI of the baseline clone */
-#define ld(p) (*(const v4d *)(p))
-#define total(a) (((a)[0] + (a)[2]) + ((a)[1] + (a)[3]))
+#define ld(p) VTG__LD4(p)
+#define total(a) VTG__TOTAL4(a)
 
 /* one rail: S.q, C.q, S.qd in one pass */
 CLONES static void sums_one(size_t n, const double *restrict S, const double *restrict C, const double *restrict q,

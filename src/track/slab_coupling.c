@@ -63,9 +63,9 @@ done:
   return rc;
 }
 
-/* 4 doubles per vector, loaded unaligned (as in point_sums.c): AVX2 or two SSE2 halves, the same lane arithmetic */
-typedef double v4d __attribute__((vector_size(32), aligned(8), may_alias));
-#define ld(p) (*(const v4d *)(p))
+/* 4 doubles per vector (core/clones.h): AVX2 or two SSE2 halves, the same lane arithmetic */
+typedef vtg__v4d v4d;
+#define ld(p) VTG__LD4(p)
 
 /* y[row] = sum_m x_m a[m R + row] over the nc modes of a class, 4 rows per vector (R a multiple of 4) */
 VTG__CLONES static void class_rows(size_t nc, size_t R, const double *restrict a, const double *restrict x,

@@ -286,22 +286,29 @@ VTG__CLONES static int point_table(vtg_track *t, double x, const double **sn, co
   double th = M_PI * xi / t->L;
   double *S = t->cache_s + c * t->Nmax, *C = t->cache_c + c * t->Nmax;
   const size_t NC = t->Nz > t->Ny ? t->Nz : t->Ny;
-  /* sin/cos of k theta in blocks of 256: exact at the block's first mode, its first 8 by the angle-addition
-   * step of theta (the base), the rest the base rotated by 8 j theta, j = 1..31, whose cos/sin come from the
-   * step of 8 theta once per table (error ~ (7 + j) eps). Every value depends on the base and one rotation
-   * only, so the loops vectorise without a chain through memory; two libm calls per 256 modes instead of 16
-   * (docs/performance.md). C holds k cos(k theta). */
+  /* sin/cos of k theta in blocks of 256: the block's first mode by the rotation of 256 theta from the block before
+   * (exact libm values in the first block), its first 8 by the angle-addition step of theta (the base), the rest
+   * the base rotated by 8 j theta, j = 1..31, whose cos/sin come from the step of 8 theta once per table (error
+   * ~ (7 + j + 2 b) eps in block b, b < 8 for the 1194 torsion modes of the default case). Every value depends on
+   * the base and one rotation only, so the loops vectorise without a chain through memory; six libm calls per
+   * table (docs/performance.md). C holds k cos(k theta). */
   double s8 = sin(8 * th), c8 = cos(8 * th), s1 = sin(th), c1 = cos(th), Rc[32], Rs[32];
+  const double s256 = sin(256 * th), c256 = cos(256 * th);
   Rc[0] = 1.0, Rs[0] = 0.0;
   for (int j = 1; j < 32; ++j) {
     Rc[j] = Rc[j - 1] * c8 - Rs[j - 1] * s8;
     Rs[j] = Rs[j - 1] * c8 + Rc[j - 1] * s8;
   }
+  double b0s = s1, b0c = c1; /* sin, cos of (k0 + 1) theta */
   for (size_t k0 = 0; k0 < t->Nmax; k0 += 256) {
     size_t k1 = k0 + 256 < t->Nmax ? k0 + 256 : t->Nmax;
     double bs[8], bc[8];
-    bs[0] = sin((k0 + 1) * th);
-    bc[0] = cos((k0 + 1) * th);
+    if (k0) {
+      const double ns = b0s * c256 + b0c * s256, nc = b0c * c256 - b0s * s256;
+      b0s = ns, b0c = nc;
+    }
+    bs[0] = b0s;
+    bc[0] = b0c;
     for (int l = 1; l < 8; ++l) {
       bs[l] = bs[l - 1] * c1 + bc[l - 1] * s1;
       bc[l] = bc[l - 1] * c1 - bs[l - 1] * s1;

@@ -280,6 +280,9 @@ static int build_workspaces(vtg_track *t)
   t->zero = vtg__calloc(ctx, t->n, sizeof(double));
   t->shift_tmp = vtg__calloc(ctx, 4 * t->Nmax, sizeof(double));
   t->shift_sin = vtg__calloc(ctx, t->Nmax + 1, sizeof(double));
+  t->shift_alt = vtg__calloc(ctx, t->Nmax + 1, sizeof(double));
+  t->shift_rm = vtg__calloc(ctx, 2 * t->Nmax + 1, sizeof(double));
+  t->shift_rp = vtg__calloc(ctx, 2 * t->Nmax + 1, sizeof(double));
   t->cache_s = vtg__calloc(ctx, VTG__EVAL_CACHE * t->Nmax, sizeof(double));
   t->cache_c = vtg__calloc(ctx, VTG__EVAL_CACHE * t->Nmax, sizeof(double));
   /* seat motions and forces of every slab, [4 nf][nslab] (slab_coupling.c) */
@@ -294,7 +297,7 @@ static int build_workspaces(vtg_track *t)
   t->fold_sy = vtg__calloc(ctx, t->Ny, sizeof(double));
   t->cache_w = t->rot ? NULL : vtg__calloc(ctx, VTG__EVAL_CACHE * 2 * (t->Nz + t->Ny), sizeof(double));
   if (!t->fold || !t->dout || !t->vz || !t->vp || !t->vy || !t->Fz || !t->Mt || !t->Fy || !t->zero || !t->shift_tmp ||
-      !t->shift_sin || !t->cache_s || !t->cache_c || !t->slab_y || !t->slab_yd || !t->slab_F || !t->fold_s ||
+      !t->shift_sin || !t->shift_alt || !t->shift_rm || !t->shift_rp || !t->cache_s || !t->cache_c || !t->slab_y || !t->slab_yd || !t->slab_F || !t->fold_s ||
       !t->kplus || !t->fold_sz || !t->fold_sy || (!t->rot && !t->cache_w))
     return VTG_E_NOMEM;
   for (size_t k = 1; k <= t->Nmax; ++k) {
@@ -307,6 +310,13 @@ static int build_workspaces(vtg_track *t)
   for (size_t k = 0; k < t->Ny; ++k) t->fold_sy[k] = t->fold_s[k] * t->gy[k];
   double sigma = M_PI * (double)t->shift_slabs / (double)t->nslab;
   for (size_t k = 0; k <= t->Nmax; ++k) t->shift_sin[k] = sin(k * sigma);
+  /* the reciprocals of the projection's kernels 1 / ((j - k) pi) and 1 / ((j + k) pi) (window.c, project) */
+  for (size_t k = 0; k <= t->Nmax; ++k) t->shift_alt[k] = (k & 1) ? -1.0 : 1.0;
+  for (size_t m = 0; m <= 2 * t->Nmax; ++m) {
+    const double d = (double)t->Nmax - (double)m;
+    t->shift_rm[m] = m == t->Nmax ? 0.0 : 1.0 / (d * M_PI);
+    t->shift_rp[m] = m == 0 ? 0.0 : 1.0 / ((double)m * M_PI);
+  }
   return VTG_OK;
 }
 
@@ -320,6 +330,7 @@ void vtg_track_destroy(vtg_track *t)
   vtg__free(t->fold), vtg__free(t->dout);
   vtg__free(t->vz), vtg__free(t->vp), vtg__free(t->vy), vtg__free(t->Fz), vtg__free(t->Mt), vtg__free(t->Fy);
   vtg__free(t->zero), vtg__free(t->shift_tmp), vtg__free(t->shift_sin);
+  vtg__free(t->shift_alt), vtg__free(t->shift_rm), vtg__free(t->shift_rp);
   vtg__free(t->cache_s), vtg__free(t->cache_c);
   vtg__free(t->sys_f), vtg__free(t->sys_q), vtg__free(t->sys_qd);
   vtg__free(t->fold_s), vtg__free(t->kplus), vtg__free(t->fold_sz), vtg__free(t->fold_sy);

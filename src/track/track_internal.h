@@ -116,6 +116,9 @@ struct vtg_track {
   double *zero;   /* n zeros */
   double *shift_tmp; /* 4 Nmax */
   double *shift_sin; /* Nmax + 1 */
+  double *shift_alt; /* Nmax + 1: (-1)^k */
+  double *shift_rm;  /* 2 Nmax + 1: [m] = 1 / ((Nmax - m) pi), 0 at m = Nmax (window.c, project) */
+  double *shift_rp;  /* 2 Nmax + 1: [m] = 1 / (m pi), 0 at m = 0 */
   /* moving-point table cache */
   double cache_x[VTG__EVAL_CACHE];
   int cache_ok[VTG__EVAL_CACHE];

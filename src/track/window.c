@@ -1,6 +1,7 @@
 /* Moving calculation window and static equilibrium of the track (docs/track.md). */
 #include <math.h>
 #include <string.h>
+#include "core/clones.h"
 #include "core/internal.h"
 #include "track/track_internal.h"
 
@@ -11,35 +12,40 @@
  *   P_jk = [ (S_k - (-1)^(j+k) S_j)/(j-k) + (S_k + (-1)^(j+k) S_j)/(j+k) ] / pi,  S_k = sin(k sigma)
  *   Q_jk = [ (S_k - (-1)^(j+k) S_j)/(j-k) - (S_k + (-1)^(j+k) S_j)/(j+k) ] / pi
  *   P_jj = (1 - s/L) cos(j sigma) + S_j/(j pi),  Q_jj = (1 - s/L) cos(j sigma) - S_j/(j pi). */
-static void project(vtg_track *t, size_t N, double *a, double *ad, double *b, double *bd)
+VTG__CLONES static void project(vtg_track *t, size_t N, double *a, double *ad, double *b, double *bd)
 {
   double *na = t->shift_tmp, *nad = na + t->Nmax, *nb = nad + t->Nmax, *nbd = nb + t->Nmax;
-  const double *S = t->shift_sin;
+  const double *restrict S = t->shift_sin + 1, *restrict alt = t->shift_alt + 1, *restrict rp = t->shift_rp;
+  const size_t Nm = t->Nmax;
   double TL = 1.0 - (double)t->shift_slabs / (double)t->nslab, sigma = M_PI * (double)t->shift_slabs / (double)t->nslab;
   for (size_t j = 1; j <= N; ++j) {
-    double sj = S[j], cj = cos(j * sigma);
-    double pa = 0, pad = 0, qb = 0, qbd = 0;
-    for (size_t k = 1; k <= N; ++k) {
-      double P, Q;
-      if (k == j) {
-        P = TL * cj + sj / (j * M_PI);
-        Q = TL * cj - sj / (j * M_PI);
-      } else {
-        double sg = ((j + k) & 1) ? -1.0 : 1.0;
-        double d1 = (S[k] - sg * sj) / (((double)j - (double)k) * M_PI);
-        double d2 = (S[k] + sg * sj) / ((double)(j + k) * M_PI);
-        P = d1 + d2;
-        Q = d1 - d2;
-      }
-      pa += P * a[k - 1];
-      pad += P * ad[k - 1];
+    /* (-1)^(j+k) S_j = alt_k sa; the kernels from tables: rm[k] = 1 / ((j - k) pi) (0 at k = j), rp[j + k] */
+    const double sj = t->shift_sin[j], sa = t->shift_alt[j] * sj, cj = cos(j * sigma);
+    const double *restrict rm = t->shift_rm + Nm - j + 1, *restrict rpj = rp + j + 1;
+    vtg__v4d A = {0, 0, 0, 0}, Ad = A, B = A, Bd = A;
+    size_t k = 0;
+    for (; k + 4 <= N; k += 4) {
+      const vtg__v4d s = VTG__LD4(S + k), as = VTG__LD4(alt + k) * sa;
+      const vtg__v4d d1 = (s - as) * VTG__LD4(rm + k), d2 = (s + as) * VTG__LD4(rpj + k), P = d1 + d2;
+      A += P * VTG__LD4(a + k), Ad += P * VTG__LD4(ad + k);
       if (b) {
-        qb += Q * b[k - 1];
-        qbd += Q * bd[k - 1];
+        const vtg__v4d Q = d1 - d2;
+        B += Q * VTG__LD4(b + k), Bd += Q * VTG__LD4(bd + k);
       }
     }
+    double pa = VTG__TOTAL4(A), pad = VTG__TOTAL4(Ad), qb = VTG__TOTAL4(B), qbd = VTG__TOTAL4(Bd);
+    for (; k < N; ++k) {
+      const double d1 = (S[k] - alt[k] * sa) * rm[k], d2 = (S[k] + alt[k] * sa) * rpj[k];
+      pa += (d1 + d2) * a[k], pad += (d1 + d2) * ad[k];
+      if (b) qb += (d1 - d2) * b[k], qbd += (d1 - d2) * bd[k];
+    }
+    /* at k = j the loop gave +-S_j / (j pi) (rm = 0): the diagonal adds (1 - s/L) cos(j sigma) */
+    pa += TL * cj * a[j - 1], pad += TL * cj * ad[j - 1];
     na[j - 1] = pa, nad[j - 1] = pad;
-    if (b) nb[j - 1] = qb, nbd[j - 1] = qbd;
+    if (b) {
+      qb += TL * cj * b[j - 1], qbd += TL * cj * bd[j - 1];
+      nb[j - 1] = qb, nbd[j - 1] = qbd;
+    }
   }
   memcpy(a, na, N * sizeof(double));
   memcpy(ad, nad, N * sizeof(double));
