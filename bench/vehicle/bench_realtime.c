@@ -19,27 +19,7 @@
 #include <time.h>
 #include "vtgear/vtgear.h"
 
-typedef struct {
-  const char *track, *wheelset;
-  double speed_kmh, duration;
-  int nset;
-  char **set;
-} bench_case;
-
-static int make_run(vtg_context *ctx, vtg_params *p, const bench_case *c, int creep_policy, vtg_vehicle_run **run)
-{
-  char wm[64];
-  snprintf(wm, sizeof wm, "wheelset.model=%s", c->wheelset);
-  if (vtg_vehicle_default_case(p) || vtg_params_assign(p, "vehicle.run.settle=0.1") || vtg_params_assign(p, wm))
-    return 1;
-  if (vtg_params_set_text(p, "vehicle.run.track", c->track) || vtg_params_set(p, "vehicle.run.duration", c->duration) ||
-      vtg_params_set(p, "vehicle.run.speed", c->speed_kmh / 3.6))
-    return 1;
-  if (creep_policy && vtg_params_assign(p, "vehicle.run.dt_policy=creep_limit")) return 1;
-  for (int i = 0; i < c->nset; ++i)
-    if (vtg_params_assign(p, c->set[i])) return 1;
-  return vtg_vehicle_run_create(ctx, p, run) != VTG_OK;
-}
+#include "bench_case.h"
 
 static int one(const bench_case *c)
 {

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "core/internal.h"
+#include "solver/profile.h"
 #include "solver/system_impl.h"
 
 static const char *dir_name[3] = {"x", "y", "z"};
@@ -512,8 +513,22 @@ static double pwl(const double *x, const double *y, size_t n, double xv)
   return y[lo] + (y[hi] - y[lo]) * (xv - x[lo]) / (x[hi] - x[lo]);
 }
 
+/* the loop of vtg__elements_eval below */
+static int elements_loop(vtg_system *sys, double t, const double *q, const double *qd, const double *s, double *f,
+                         double *sdot, const char *func);
+
 int vtg__elements_eval(vtg_system *sys, double t, const double *q, const double *qd, const double *s, double *f,
                        double *sdot, const char *func)
+{
+  if (!sys->prof_on) return elements_loop(sys, t, q, qd, s, f, sdot, func);
+  const double t0 = vtg__profile_now();
+  int rc = elements_loop(sys, t, q, qd, s, f, sdot, func);
+  sys->prof[3 * sys->m.n_el + 1] += vtg__profile_now() - t0;
+  return rc;
+}
+
+static int elements_loop(vtg_system *sys, double t, const double *q, const double *qd, const double *s, double *f,
+                         double *sdot, const char *func)
 {
   const vtg__model *m = &sys->m;
   double *out = sys->out;
@@ -612,7 +627,9 @@ int vtg__elements_eval(vtg_system *sys, double t, const double *q, const double 
       /* a component records its own message; if it returns a failure without one, name it here */
       int before = m->ctx->last_error;
       m->ctx->last_error = VTG_OK;
+      const double t0 = sys->prof_on ? vtg__profile_now() : 0.0;
       int rc = e->ops->eval(e->self, m->ctx, &ev);
+      if (sys->prof_on) sys->prof[3 * i] += vtg__profile_now() - t0;
       if (rc != VTG_OK) {
         if (m->ctx->last_error == VTG_OK)
           vtg__fail(m->ctx, rc, "%s: component '%s' failed (status %d) at t = %.9g s", func, e->name, rc, t);
@@ -644,7 +661,9 @@ int vtg__system_commit(vtg_system *sys, const char *func)
     ev.out = e->n_out ? sys->out + e->out0 : NULL;
     int before = m->ctx->last_error;
     m->ctx->last_error = VTG_OK;
+    const double t0 = sys->prof_on ? vtg__profile_now() : 0.0;
     int rc = e->ops->commit(e->self, m->ctx, &ev);
+    if (sys->prof_on) sys->prof[3 * i + 2] += vtg__profile_now() - t0;
     if (rc != VTG_OK) {
       if (m->ctx->last_error == VTG_OK)
         vtg__fail(m->ctx, rc, "%s: component '%s' commit failed (status %d) at t = %.9g s", func, e->name, rc, sys->t);

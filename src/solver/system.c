@@ -9,6 +9,7 @@
 
 #include "core/clones.h"
 #include "core/internal.h"
+#include "solver/profile.h"
 #include "solver/system_impl.h"
 
 const char *vtg__element_kind_name(int kind);
@@ -399,6 +400,7 @@ void vtg_system_destroy(vtg_system *sys)
   vtg__free(sys->ch);
   vtg__free(sys->ch_sorted);
   vtg__free(sys->dof_sorted);
+  vtg__free(sys->prof);
   csr_free(&sys->lin);
   csr_free(&sys->lin_off);
   vtg__free(sys->lin_rows);
@@ -630,11 +632,13 @@ static int nonfinite_report(vtg_system *sys, double t, const double *v, size_t n
 int vtg__system_rhs(vtg_system *sys, double t, const double *q, const double *qd, const double *s, double *qdd,
                     double *sdot, const char *func)
 {
+  const double t0 = sys->prof_on ? vtg__profile_now() : 0.0;
   int rc = vtg__system_force(sys, t, q, qd, s, qdd, sdot, func);
   if (rc) return rc;
   size_t n = sys->m.n_dof, i;
   int bad = scale_and_check(sys, qdd);
   for (i = 0; i < sys->m.n_states; ++i) bad |= !isfinite(sdot[i]);
+  if (sys->prof_on) sys->prof[3 * sys->m.n_el] += vtg__profile_now() - t0;
   if (bad) return nonfinite_report(sys, t, qdd, n, sdot, sys->m.n_states, func);
   return VTG_OK;
 }

@@ -170,6 +170,10 @@ struct vtg_system {
   size_t n_ch_strings;
   size_t *ch_sorted;  /* channel indices sorted by name (binary search, duplicate check) */
   size_t *dof_sorted; /* DOF indices sorted by name */
+  /* profile.h: seconds per element (evaluate, implicit, commit: 3 n_el), then the whole right-hand side and the
+   * elements' loop; NULL until first enabled */
+  int prof_on;
+  double *prof;
 };
 
 /* builder helpers (builder.c) */

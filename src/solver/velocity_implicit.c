@@ -6,6 +6,7 @@
 
 #include "core/internal.h"
 #include "solver/component.h"
+#include "solver/profile.h"
 #include "solver/system_impl.h"
 
 int vtg__builder_component_implicit(vtg_system_builder *b, size_t index, vtg_component_implicit_fn fn)
@@ -35,7 +36,9 @@ int vtg__system_implicit(vtg_system *sys, double t, const double *q, const doubl
     ev.out = e->n_out ? sys->out + e->out0 : NULL;
     int before = m->ctx->last_error;
     m->ctx->last_error = VTG_OK;
+    const double t0 = sys->prof_on ? vtg__profile_now() : 0.0;
     int rc = e->implicit(e->self, m->ctx, &ev, sys->inv_mass, dt, qdd);
+    if (sys->prof_on) sys->prof[3 * i + 1] += vtg__profile_now() - t0;
     if (rc != VTG_OK) {
       if (m->ctx->last_error == VTG_OK)
         vtg__fail(m->ctx, rc, "%s: component '%s' implicit update failed (status %d) at t = %.9g s", func, e->name, rc, t);

@@ -95,6 +95,8 @@ struct vtg_vehicle_run {
   double wall;
 };
 
+vtg_system *vtg__vehicle_run_system(vtg_vehicle_run *r) { return r ? r->sys : NULL; }
+
 void vtg_vehicle_run_destroy(vtg_vehicle_run *r)
 {
   if (!r) return;

@@ -187,4 +187,8 @@ int vtg__vehicle_add_acceleration(vtg_context *ctx, const vtg_params *p, struct 
                                   double wheel_radius, double wheelset_iyy, vtg__vehicle_acceleration **out);
 void vtg__vehicle_acceleration_destroy(vtg__vehicle_acceleration *a);
 
+/* The system a run integrates (run.c): for white-box benchmarks (bench/vehicle/bench_components). */
+struct vtg_vehicle_run;
+struct vtg_system *vtg__vehicle_run_system(struct vtg_vehicle_run *r);
+
 #endif
