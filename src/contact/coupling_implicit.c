@@ -20,16 +20,11 @@
  * slowly: the kept modes' sin^2 sum) */
 static const double MOB_DX = 0.005; /* m */
 
-/* The diagonal point mobility (Y, Z, roll) of both rails at x: unit loads, M^-1, the rails' velocity sums. */
+/* The diagonal point mobility (Y, Z, roll) of both rails at x: unit loads through M^-1, in one pass per direction
+ * (bit-identical to loading unit forces, scaling by M^-1 and summing the rates) */
 static int rail_mobility(vtg_wheel_rail_coupling *st, const double *im, double x, double R[6])
 {
-  const size_t nt = st->rail.n;
-  const double one[2] = {1.0, 1.0};
-  memset(st->tw, 0, nt * sizeof *st->tw);
-  int rc = vtg__track_rails_load(st->track, x, one, one, one, st->tw, nt);
-  if (rc) return rc;
-  for (size_t i = 0; i < nt; ++i) st->tw[i] *= im[i];
-  return vtg__track_rails_rate(st->track, st->tw, nt, x, R);
+  return vtg__track_rails_mobility(st->track, im, st->rail.n, x, R);
 }
 
 /* The slip-relevant rates of wheelset j (its velocity slots VTG_WS_* from the accelerations a) and of the rails

@@ -84,6 +84,27 @@ void vtg__point_rates2(size_t n, const double *S, const double *qd, const size_t
   rates_two(n, S, qd + rail_off[0], qd + rail_off[1], r);
 }
 
+/* the unit-load mobility of both rails in rates_two's lanes and order: each term s (c s im) rounded as the three
+ * passes it replaces (scatter c s into zeros, scale by im, multiply by s) */
+CLONES static void mobility_two(size_t n, const double *restrict S, double c, const double *restrict im0,
+                                const double *restrict im1, double *r)
+{
+  v4d d0 = {0, 0, 0, 0}, d1 = d0;
+  size_t k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const v4d s = ld(S + k), cs = c * s;
+    d0 += s * (cs * ld(im0 + k)), d1 += s * (cs * ld(im1 + k));
+  }
+  double r0 = total(d0), r1 = total(d1);
+  for (; k < n; ++k) r0 += S[k] * ((c * S[k]) * im0[k]), r1 += S[k] * ((c * S[k]) * im1[k]);
+  r[0] = r0, r[1] = r1;
+}
+
+void vtg__point_mobility2(size_t n, const double *S, double c, const double *im, const size_t rail_off[2], double r[2])
+{
+  mobility_two(n, S, c, im + rail_off[0], im + rail_off[1], r);
+}
+
 /* static: the resolver of a cloned global function would be exported (GCC 12) */
 CLONES static void scatter(size_t n, const double *S, const double *a, const size_t *rail_off, int nr, double *f)
 {

@@ -16,6 +16,10 @@ void vtg__point_sums3(size_t n, const double *S, const double *C, const double *
 /* r[i] = S.qd for the two rails at qd + rail_off[i]: the third sums of vtg__point_sums3 alone, bit-identical */
 void vtg__point_rates2(size_t n, const double *S, const double *qd, const size_t rail_off[2], double r[2]);
 
+/* r[i] = sum_k S_k ((c S_k) im_k) for the two rails at im + rail_off[i], in the lanes of vtg__point_rates2: the
+ * point mobility of unit loads, bit-identical to scattering c S into zeros, scaling by im and summing with S */
+void vtg__point_mobility2(size_t n, const double *S, double c, const double *im, const size_t rail_off[2], double r[2]);
+
 /* f + rail_off[i] += a[i] S, i < nr (nr = 1 or 2). */
 void vtg__point_scatter(size_t n, const double *S, const double *a, const size_t *rail_off, int nr, double *f);
 

@@ -450,6 +450,31 @@ int vtg__track_rails_rate(vtg_track *t, const double *qd, size_t n, double x, do
   return VTG_OK;
 }
 
+int vtg__track_rails_mobility(vtg_track *t, const double *im, size_t n, double x, double out[6])
+{
+  const char *fn = "vtg__track_rails_mobility";
+  int rc = check_point(t, im, n, 0, x, fn);
+  if (rc) return rc;
+  if (!out) return vtg__fail(t->ctx, VTG_E_INVALID_ARG, "%s: 'out' is NULL", fn);
+  for (int i = 0; i < 6; ++i) out[i] = 0.0;
+  const double *S, *C;
+  if (!point_table(t, x, &S, &C)) return VTG_OK;
+  const double *Sz, *Cz, *Sy, *Cy;
+  weighted(t, S, C, &Sz, &Cz, &Sy, &Cy);
+  const size_t oz[2] = {t->o_zq, t->rail_size + t->o_zq}, oy[2] = {t->o_yq, t->rail_size + t->o_yq},
+               ot[2] = {t->o_t, t->rail_size + t->o_t};
+  double z[2], y[2], ph[2];
+  vtg__point_mobility2(t->Nz, Sz, t->cZ, im, oz, z);
+  vtg__point_mobility2(t->Ny, Sy, t->cY, im, oy, y);
+  vtg__point_mobility2(t->Nt, S, t->cT, im, ot, ph);
+  for (int i = 0; i < 2; ++i) {
+    out[3 * i] = t->cY * y[i];
+    out[3 * i + 1] = t->cZ * z[i];
+    out[3 * i + 2] = t->cT * ph[i];
+  }
+  return VTG_OK;
+}
+
 /* point loads (fy, fz, mx) at x on nr rails: f_k += F phi_k(x) (the generalized forces of eqs. 5-7) */
 static void rails_load(vtg_track *t, const size_t *rail_off, int nr, double x, const double *fy, const double *fz,
                        const double *mx, double *f)
