@@ -12,8 +12,9 @@
 #             only tabulate and draw
 # Installs what is missing (scripts/deps.sh python3-matplotlib), builds build/, and runs the three studies
 # with Debian's /usr/bin/python3 (matplotlib, numpy). Seeds are fixed in the grid files; each study writes its
-# parameter set (params.json, params.txt) into its output folder. The cases run through the Python package
-# (vtgear.run, --jobs threads); VTGEAR=path runs them with that vtgear program instead, one process per case.
+# parameter set (params.json, params.txt) into its output folder. The cases of all the studies run first in one
+# pool (examples/studies/sweep.py --pool: no core idles between studies) through the Python package (vtgear.run,
+# --jobs threads); VTGEAR=path runs them with that vtgear program instead, one process per case.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 quick="" keep=0 jobs=$(nproc) mpi=0
@@ -42,6 +43,12 @@ start=$SECONDS
 mpirun_args=(-np "$mpi")
 [ "$mpi" -gt "$(nproc)" ] && mpirun_args+=(--oversubscribe)
 [ "$(id -u)" -eq 0 ] && mpirun_args+=(--allow-run-as-root)
+if [ "$mpi" -eq 0 ]; then # every study's cases (and the magnitude table's) in one pool: no core idles between studies
+  "$py" examples/studies/sweep.py --pool $quick --out "$out" --jobs "$jobs" examples/studies/grids/rigid_flexible.json \
+    examples/studies/grids/eccentricity.json examples/studies/grids/spectra.json examples/studies/grids/paper_300.json \
+    || status=$?
+  echo "cases of all studies (one pool): $((SECONDS - start)) s" | tee -a "$out/timing.txt"
+fi
 for s in rigid_flexible eccentricity spectra; do
   t0=$SECONDS
   if [ "$mpi" -gt 0 ]; then # the cases over MPI ranks; the folders are the study scripts' (the same names)

@@ -182,7 +182,7 @@ def load_summary(cases_dir, c):
 
 def peak_fluctuation(case_dir, column, duration):
     """max |x - mean| of a channel over the statistics window (nan when no channels)."""
-    path = os.path.join(case_dir, "channels.csv")
+    path = studylib.channels_path(case_dir)
     if not os.path.isfile(path):
         return float("nan")
     ch = studylib.read_channels(path, ["time_s", column])
@@ -193,7 +193,7 @@ def peak_fluctuation(case_dir, column, duration):
 
 def dmf_line(case_dir, duration, f_expected, rel):
     """Frequency of the highest DMF line within f_expected (1 +- rel), Hz (nan when no channels)."""
-    path = os.path.join(case_dir, "channels.csv")
+    path = studylib.channels_path(case_dir)
     if not os.path.isfile(path):
         return float("nan")
     ch = studylib.read_channels(path, ["time_s", "dmf_N"])
@@ -322,7 +322,7 @@ def print_bands(case_dirs, duration=None):
     g = 9.80665
     head = "  ".join("%s-%s Hz" % (int(lo), "inf" if hi > 1e8 else int(hi)) for lo, hi in BANDS)
     for d in case_dirs:
-        ch = studylib.read_channels(os.path.join(d, "channels.csv"), ("time_s",) + BAND_COLUMNS)
+        ch = studylib.read_channels(studylib.channels_path(d), ("time_s",) + BAND_COLUMNS)
         t = ch["time_s"]
         i0 = studylib.window(t, duration) if duration else 0
         fs = (len(t[i0:]) - 1) / (t[-1] - t[i0])

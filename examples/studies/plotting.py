@@ -65,7 +65,7 @@ def load_case(out_root, case, columns=None):
     d = case_dir(out_root, case)
     with open(os.path.join(d, "summary.json")) as f:
         summary = json.load(f)
-    ch = studylib.read_channels(os.path.join(d, "channels.csv"), columns)
+    ch = studylib.read_channels(studylib.channels_path(d), columns)
     t = ch.get("time_s", [])
     i0 = studylib.window(t, case["duration_s"])
     return summary, {k: v[i0:] for k, v in ch.items()}
@@ -79,7 +79,7 @@ def last_seconds(ch, seconds):
 
 def sample_rate(t):
     if len(t) < 2:
-        raise studylib.StudyError("channels.csv has fewer than two samples")
+        raise studylib.StudyError("the channel file has fewer than two samples")
     return (len(t) - 1) / (t[-1] - t[0])
 
 

@@ -75,7 +75,7 @@ def main(argv=None):
             else:
                 plt.close(fig)
         else:
-            sys.stderr.write("%s: channels.csv has no wheel-rail force columns (wr_<side>_<long|lat|vert>_N): "
+            sys.stderr.write("%s: the channel file has no wheel-rail force columns (wr_<side>_<long|lat|vert>_N): "
                              "Fig 8 not drawn\n" % PROG)
     return plotting.finish(PROG, a, grid, results, written, plt)
 

@@ -373,10 +373,33 @@ def is_done(case_dir, inputs):
     for k in ("speed_kmh", "wheelset", "pinion_eccentricity_m", "gear_eccentricity_m", "duration_s"):
         if k in summary and not _close(summary[k], inputs[k]):
             return False
-    return os.path.isfile(os.path.join(case_dir, "channels.csv"))
+    return os.path.isfile(channels_path(case_dir))
 
 
 # ---------------------------------------------------------------------------------------------- channels
+
+# The runs through the Python package write channels.vtgb (binary doubles: written and read in milliseconds
+# instead of about 1 s per case as text); `vtgear run --out` (VTGEAR=program) and the MPI sweep write channels.csv.
+CHANNEL_FILES = ("channels.vtgb", "channels.csv")
+
+
+def channels_path(case_dir):
+    """The case's channel file: the first of CHANNEL_FILES that exists (the binary name when none does)."""
+    for name in CHANNEL_FILES:
+        path = os.path.join(case_dir, name)
+        if os.path.isfile(path):
+            return path
+    return os.path.join(case_dir, CHANNEL_FILES[0])
+
+
+def _read_binary(path):
+    """A .vtgb file as (header, {column: list of floats}), 't' named 'time_s' as in channels_header."""
+    try:
+        rec = import_vtgear().channels.read(path)
+    except (OSError, ValueError) as exc:
+        raise StudyError("%s: %s" % (path, exc))
+    header = ["time_s" if n.strip() == "t" else n.strip() for n in rec.names]
+    return header, rec
 
 def _data_lines(f):
     """The lines of a channel file that are not comments (the solver's CSV writer adds '# ...' lines
@@ -387,7 +410,9 @@ def _data_lines(f):
 
 
 def channels_header(path):
-    """Column names of a channels.csv ('t' is taken as 'time_s')."""
+    """Column names of a channel file, .csv or .vtgb ('t' is taken as 'time_s')."""
+    if path.endswith(".vtgb"):
+        return _read_binary(path)[0]
     with open(path, newline="") as f:
         for row in csv.reader(_data_lines(f)):
             return ["time_s" if h.strip() == "t" else h.strip() for h in row]
@@ -395,7 +420,11 @@ def channels_header(path):
 
 
 def read_channels(path, columns=None):
-    """channels.csv as {column: [float, ...]} (only the named columns when given)."""
+    """A channel file (.csv or .vtgb) as {column: [float, ...]} (only the named columns when given)."""
+    if path.endswith(".vtgb"):
+        header, rec = _read_binary(path)
+        want = range(len(header)) if columns is None else [header.index(c) for c in columns if c in header]
+        return {header[i]: [float(v) for v in rec.column(i)] for i in want}
     header = channels_header(path)
     want = range(len(header)) if columns is None else [header.index(c) for c in columns if c in header]
     data = {header[i]: [] for i in want}
@@ -462,9 +491,9 @@ STD_CHANNELS = ("dmf_N", "lcf_left_N", "lcf_right_N")
 
 
 def derived_metrics(case_dir, duration):
-    """Over the statistics window (the last duration_s of channels.csv), what summary.json does not hold:
+    """Over the statistics window (the last duration_s of the channel file), what summary.json does not hold:
     RMS and standard deviation of the wheel-rail forces, standard deviation of the DMF and LCFs."""
-    path = os.path.join(case_dir, "channels.csv")
+    path = channels_path(case_dir)
     cols = resolve_wheel_rail(channels_header(path))
     data = read_channels(path, ["time_s"] + list(cols.values()) + list(STD_CHANNELS))
     i0 = window(data.get("time_s", []), duration)
@@ -480,9 +509,9 @@ def derived_metrics(case_dir, duration):
 
 
 def cached_derived_metrics(case_dir, duration):
-    """derived_metrics, kept in case_dir/derived.json while channels.csv (size, mtime) and duration are the same:
-    a resumed study does not parse every channel file again."""
-    path = os.path.join(case_dir, "channels.csv")
+    """derived_metrics, kept in case_dir/derived.json while the channel file (size, mtime) and duration are the
+    same: a resumed study does not parse every channel file again."""
+    path = channels_path(case_dir)
     st = os.stat(path)
     stamp = {"size": st.st_size, "mtime_ns": st.st_mtime_ns, "duration_s": duration}
     cache = os.path.join(case_dir, "derived.json")
@@ -551,8 +580,8 @@ _STOP = threading.Event()  # set when the runner is interrupted: the running vtg
 
 
 def _run_api(c, seed_key, d, timeout):
-    """One case through vtgear.run in this thread: summary.json and channels.csv as `vtgear run --out` writes
-    them (RunResult.write), run.log (the call, a failure's message), run.json (the summary, as `--json` prints
+    """One case through vtgear.run in this thread: summary.json and channels.vtgb as `vtgear run --out --format vtgb`
+    writes them (RunResult.write), run.log (the call, a failure's message), run.json (the summary, as `--json` prints
     it). A timeout stops the run at its next progress call (every 200 steps)."""
     vt = import_vtgear()
     kw = run_call(c, seed_key)
@@ -566,7 +595,7 @@ def _run_api(c, seed_key, d, timeout):
         log.write("$ %s\n" % call)
         try:
             res = vt.run(progress=stop, **kw)
-            res.write(d, command_line=call)
+            res.write(d, format="vtgb", command_line=call)
             with open(os.path.join(d, "run.json"), "w") as f:
                 json.dump(res.summary_object(call), f, separators=(",", ":"))
                 f.write("\n")
@@ -587,7 +616,7 @@ def run_case(vtgear, c, seed_key, cases_dir, progress=None, timeout=None):
     if is_done(d, inputs):
         return {"name": name, "status": "skipped", "dir": d, "case": c, "message": ""}
     os.makedirs(d, exist_ok=True)
-    for stale in ("summary.json", "channels.csv"):
+    for stale in ("summary.json",) + CHANNEL_FILES:
         try:
             os.remove(os.path.join(d, stale))
         except OSError:
@@ -601,8 +630,8 @@ def run_case(vtgear, c, seed_key, cases_dir, progress=None, timeout=None):
         status, msg = _run_program(vtgear, c, seed_key, d, timeout)
     if status == "ok" and not os.path.isfile(os.path.join(d, "summary.json")):
         status, msg = "failed", "vtgear run wrote no summary.json into %s" % d
-    elif status == "ok" and not os.path.isfile(os.path.join(d, "channels.csv")):
-        status, msg = "failed", "vtgear run wrote no channels.csv into %s" % d
+    elif status == "ok" and not os.path.isfile(channels_path(d)):
+        status, msg = "failed", "vtgear run wrote no channel file (%s) into %s" % (" or ".join(CHANNEL_FILES), d)
     if status == "ok":
         with open(os.path.join(d, "case.json"), "w") as f:
             json.dump(inputs, f, indent=1, sort_keys=True)
@@ -695,6 +724,28 @@ def read_table(path):
                     out[k] = v
             rows.append(out)
     return rows
+
+
+def run_pool(grid_paths, out_root, vtgear=None, jobs=None, quick=False, quiet=False, timeout=None):
+    """The cases of several grids in one pool (each case once, however many grids name it), so that no core waits
+    at the end of one study while another study's cases are still to run. The studies then find them done.
+    Returns the results (as run_cases)."""
+    prog = find_vtgear(vtgear)
+    by_key, seen = {}, set()
+    for path in grid_paths:
+        grid = load_grid(path)
+        if quick:
+            grid = apply_quick(grid)
+        key = grid.get("seed_key", DEFAULT_SEED_KEY)
+        for c in expand(grid):
+            name = case_name(c)
+            if name not in seen:
+                seen.add(name)
+                by_key.setdefault(key, []).append(c)
+    results = []
+    for key, cases in by_key.items():
+        results += run_cases(prog, cases, key, os.path.join(out_root, "cases"), jobs, quiet, timeout)
+    return results
 
 
 def run_study(grid_path, out_root, vtgear=None, jobs=None, quick=False, quiet=False, timeout=None):

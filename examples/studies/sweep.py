@@ -2,16 +2,17 @@
 """Sweep runner of the paper's studies: run a grid of cases of the coupled model in parallel, resumably.
 
 usage: sweep.py GRID.json [GRID.json ...] [--out DIR] [--vtgear PATH] [--jobs N] [--quick] [--quiet]
-                [--timeout S] [--list]
+                [--timeout S] [--list] [--pool]
 
 Each case runs in its own folder DIR/cases/<name>/ (name from speed, wheelset, eccentricities, seed,
-duration, integrator and a hash of extra --set overrides) and keeps summary.json, channels.csv, run.log
-and case.json (the inputs). A case is skipped when its summary.json exists and its recorded inputs match.
+duration, integrator and a hash of extra --set overrides) and keeps summary.json, the channels (channels.vtgb
+from the Python package, channels.csv from a program), run.log and case.json (the inputs). A case is skipped when its summary.json exists and its recorded inputs match.
 Per study: DIR/<study>/summary.csv (one row per case), params.json and params.txt (the parameter set with
 the study's overrides), failed.txt. The runner: the Python package (vtgear.run in --jobs threads; the library
 runs them in parallel) unless a vtgear program is given by --vtgear or $VTGEAR (one child process per case).
 Exit status 0 when every case ran, 1 on a bad grid, a missing program or no loadable package, 2 when some case
-failed. Standard library and the vtgear package.
+failed. --pool runs the cases of all the grids in one pool first (each case once), so no core idles at the end
+of one grid while the next grid's cases wait; the tables follow. Standard library and the vtgear package.
 """
 import argparse
 import os
@@ -34,9 +35,12 @@ def main(argv=None):
     ap.add_argument("--quiet", action="store_true", help="no progress on stderr")
     ap.add_argument("--timeout", type=float, default=None, help="seconds after which a case is stopped")
     ap.add_argument("--list", action="store_true", help="print the cases and their folders, run nothing")
+    ap.add_argument("--pool", action="store_true", help="run the cases of all the grids in one pool first")
     a = ap.parse_args(argv)
     nfailed = 0
     try:
+        if a.pool and not a.list:
+            studylib.run_pool(a.grids, a.out, a.vtgear, a.jobs, a.quick, a.quiet, a.timeout)
         for path in a.grids:
             if a.list:
                 g = studylib.load_grid(path)

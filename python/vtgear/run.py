@@ -61,13 +61,13 @@ class RunResult:
         self.params, self.call = params, call
 
     def write(self, out_dir, format="csv", command_line=None):
-        """out_dir/channels.<csv|h5> and out_dir/summary.json as `vtgear run --out DIR [--format]` writes them
+        """out_dir/channels.<csv|vtgb|h5> and out_dir/summary.json as `vtgear run --out DIR [--format]` writes them
         (docs/outputs.md; out_dir is made when missing): t from the end of the settling (the first row one sample
         interval after it), the provenance with `command_line` (default: the run() call) and every parameter;
         summary.json last (a summary.json on disk means both files are whole). Returns the two paths."""
         from . import output
-        if format not in ("csv", "h5"):
-            raise ValueError("format %r: expected 'csv' or 'h5'" % (format,))
+        if format not in ("csv", "vtgb", "h5"):
+            raise ValueError("format %r: expected 'csv', 'vtgb' or 'h5'" % (format,))
         cmd = command_line if command_line is not None else (self.call or "")
         os.makedirs(out_dir, exist_ok=True)
         figures = {k: v for k, v in self.summary.items() if k != "wheelset"}

@@ -3,6 +3,7 @@ the summary keys of docs/vehicle.md §6.0 and channels, and bad input raising Vt
 import json
 import os
 import subprocess
+import tempfile
 
 from harness import check, raises, done
 
@@ -44,4 +45,15 @@ raises(lambda: vtgear.run(duration=0.01, set=["vehicle.run.nothing=1"]), vtgear.
        "vehicle.run.nothing")
 raises(lambda: vtgear.run(speed=3), TypeError, "unknown flag raises TypeError", "speed")
 raises(lambda: vtgear.run(case="/nonexistent/case.ini"), vtgear.VtgError, "missing case file raises", "case.ini")
+
+# RunResult.write in each format: the same channels read back (vtgear.channels.read), an unknown format refused
+with tempfile.TemporaryDirectory() as tmp:
+    got = {}
+    for fmt in ("csv", "vtgb"):
+        chan, summ = res.write(os.path.join(tmp, fmt), format=fmt)
+        rec = vtgear.channels.read(chan)
+        got[fmt] = [list(rec.column(i)) for i in range(rec.cols)]
+        check(chan.endswith("channels." + fmt) and os.path.isfile(summ), "write(format=%r) writes %s" % (fmt, chan))
+    check(got["csv"] == got["vtgb"] and len(got["csv"][0]) > 100, "csv and vtgb hold the same numbers")
+    raises(lambda: res.write(os.path.join(tmp, "x"), format="txt"), ValueError, "an unknown format is refused", "txt")
 done()

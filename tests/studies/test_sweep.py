@@ -187,7 +187,25 @@ check(r.returncode == 0 and len(log_lines()) == 2, "after the fix only the 2 fai
 reset_log()
 gn = write_grid("nochan.json", dict(GRID, study="nochan", grid=dict(GRID["grid"], speed_kmh=[150])))
 r = sweep(gn, env={"FAKE_VTGEAR_NO_CHANNELS": "1"}, out="outn")
-check(r.returncode == 2 and "no channels.csv" in r.stdout, "a run without channels.csv is a failure")
+check(r.returncode == 2 and "no channel file" in r.stdout, "a run without channels.csv is a failure")
+
+# ---- --pool: the cases of two grids that share some, each run once, in one pool, then both tables ----
+reset_log()
+ga = write_grid("poola.json", dict(GRID, study="poola", grid=dict(GRID["grid"], speed_kmh=[120, 140])))
+gb = write_grid("poolb.json", dict(GRID, study="poolb", grid=dict(GRID["grid"], speed_kmh=[140, 160])))
+r = subprocess.run([sys.executable, SWEEP, ga, gb, "--pool", "--vtgear", FAKE, "--out", os.path.join(TMP, "outp"),
+                    "--jobs", "2"], capture_output=True, text=True, env=dict(os.environ, FAKE_VTGEAR_LOG=LOG), timeout=300)
+
+
+def flag(argv, name):
+    return argv[argv.index(name) + 1] if name in argv else "?"
+
+
+names = sorted("%s_%s" % (flag(x["argv"], "--speed-kmh"), flag(x["argv"], "--wheelset")) for x in log_lines())
+check(r.returncode == 0 and len(names) == 6 and len(set(names)) == 6,
+      "--pool: the 6 distinct cases of two grids run once each (%d runs: %s)" % (len(names), ", ".join(names)))
+check(all(os.path.isfile(os.path.join(TMP, "outp", s, "summary.csv")) for s in ("poola", "poolb")),
+      "--pool: both studies' tables written")
 
 # ---- missing program ----
 r = subprocess.run([sys.executable, SWEEP, g1, "--vtgear", os.path.join(TMP, "no", "vtgear"), "--out",

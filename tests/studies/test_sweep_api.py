@@ -39,11 +39,6 @@ def sweep(g, out, *extra, env_vtgear=None):
                           capture_output=True, text=True, env=env, timeout=900)
 
 
-def data_rows(path):
-    with open(path) as f:
-        return [ln for ln in f if not ln.startswith("#")]
-
-
 g = grid("api.json", GRID)
 ra = sweep(g, "api")
 rp = sweep(g, "prog", "--vtgear", CLI)
@@ -66,8 +61,14 @@ for c in studylib.expand(studylib.load_grid(g)):
           "%s: provenance keys and every parameter the same" % name)
     check(pa["command_line"].startswith("vtgear.run(speed_kmh=") and pp["command_line"].startswith("vtgear run "),
           "%s: the command line says what ran (%s)" % (name, pa["command_line"][:60]))
-    ca, cp = data_rows(os.path.join(da, "channels.csv")), data_rows(os.path.join(dp, "channels.csv"))
-    check(len(ca) > 100 and ca == cp, "%s: channels.csv header, units and %d rows identical" % (name, len(ca) - 1))
+    fa, fp = studylib.channels_path(da), studylib.channels_path(dp)
+    check(fa.endswith("channels.vtgb") and fp.endswith("channels.csv"),
+          "%s: the API runner writes channels.vtgb, the program channels.csv (%s, %s)" % (name, fa, fp))
+    ca, cp = studylib.read_channels(fa), studylib.read_channels(fp)
+    rows = len(ca.get("time_s", []))
+    check(rows > 100 and list(ca) == list(cp) and ca == cp,
+          "%s: the binary and the CSV channels: the same columns and %d rows, bit for bit" % (name, rows))
+    check(studylib.channels_header(fa) == studylib.channels_header(fp), "%s: the same header" % name)
     check(all(os.path.isfile(os.path.join(da, x)) for x in ("run.log", "run.json", "case.json")),
           "%s: run.log, run.json, case.json beside them" % name)
     with open(os.path.join(da, "run.json")) as f:
