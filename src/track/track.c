@@ -422,13 +422,13 @@ int vtg__track_rails_eval(vtg_track *t, const double *q, const double *qd, size_
   return VTG_OK;
 }
 
-/* The rates alone of both rails at x (out[3 s + 0..2] = ydot, zdot, phidot of rail s; zeros outside the window):
- * the VTG_TRACK_EVAL_YDOT, _ZDOT, _PHIDOT entries of vtg__track_rails_eval, bit-identical, one sum per direction
- * instead of three (the implicit creep update needs the rails' accelerations only, docs/timestep.md §8) */
-int vtg__track_rails_rate(vtg_track *t, const double *qd, size_t n, double x, double out[6])
+/* Per direction one sum over the modes of both rails at x, scaled by the direction's constant: with im == NULL
+ * the rates S.v (v the modal rates), else the unit-load mobility S.(c S im) (vtg__point_mobility2).
+ * out[3 s + 0..2]: lateral, vertical, roll of rail s; zeros outside the window. */
+static int rails_rate_sums(vtg_track *t, const double *v, const double *im, size_t n, double x, double out[6],
+                           const char *fn)
 {
-  const char *fn = "vtg__track_rails_rate";
-  int rc = check_point(t, qd, n, 0, x, fn);
+  int rc = check_point(t, im ? im : v, n, 0, x, fn);
   if (rc) return rc;
   if (!out) return vtg__fail(t->ctx, VTG_E_INVALID_ARG, "%s: 'out' is NULL", fn);
   for (int i = 0; i < 6; ++i) out[i] = 0.0;
@@ -439,9 +439,15 @@ int vtg__track_rails_rate(vtg_track *t, const double *qd, size_t n, double x, do
   const size_t oz[2] = {t->o_zq, t->rail_size + t->o_zq}, oy[2] = {t->o_yq, t->rail_size + t->o_yq},
                ot[2] = {t->o_t, t->rail_size + t->o_t};
   double z[2], y[2], ph[2];
-  vtg__point_rates2(t->Nz, Sz, qd, oz, z);
-  vtg__point_rates2(t->Ny, Sy, qd, oy, y);
-  vtg__point_rates2(t->Nt, S, qd, ot, ph);
+  if (im) {
+    vtg__point_mobility2(t->Nz, Sz, t->cZ, im, oz, z);
+    vtg__point_mobility2(t->Ny, Sy, t->cY, im, oy, y);
+    vtg__point_mobility2(t->Nt, S, t->cT, im, ot, ph);
+  } else {
+    vtg__point_rates2(t->Nz, Sz, v, oz, z);
+    vtg__point_rates2(t->Ny, Sy, v, oy, y);
+    vtg__point_rates2(t->Nt, S, v, ot, ph);
+  }
   for (int i = 0; i < 2; ++i) {
     out[3 * i] = t->cY * y[i];
     out[3 * i + 1] = t->cZ * z[i];
@@ -450,29 +456,17 @@ int vtg__track_rails_rate(vtg_track *t, const double *qd, size_t n, double x, do
   return VTG_OK;
 }
 
+/* The rates alone of both rails at x: the VTG_TRACK_EVAL_YDOT, _ZDOT, _PHIDOT entries of vtg__track_rails_eval,
+ * bit-identical, one sum per direction instead of three (the implicit creep update needs the rails' accelerations
+ * only, docs/timestep.md §8) */
+int vtg__track_rails_rate(vtg_track *t, const double *qd, size_t n, double x, double out[6])
+{
+  return rails_rate_sums(t, qd, NULL, n, x, out, "vtg__track_rails_rate");
+}
+
 int vtg__track_rails_mobility(vtg_track *t, const double *im, size_t n, double x, double out[6])
 {
-  const char *fn = "vtg__track_rails_mobility";
-  int rc = check_point(t, im, n, 0, x, fn);
-  if (rc) return rc;
-  if (!out) return vtg__fail(t->ctx, VTG_E_INVALID_ARG, "%s: 'out' is NULL", fn);
-  for (int i = 0; i < 6; ++i) out[i] = 0.0;
-  const double *S, *C;
-  if (!point_table(t, x, &S, &C)) return VTG_OK;
-  const double *Sz, *Cz, *Sy, *Cy;
-  weighted(t, S, C, &Sz, &Cz, &Sy, &Cy);
-  const size_t oz[2] = {t->o_zq, t->rail_size + t->o_zq}, oy[2] = {t->o_yq, t->rail_size + t->o_yq},
-               ot[2] = {t->o_t, t->rail_size + t->o_t};
-  double z[2], y[2], ph[2];
-  vtg__point_mobility2(t->Nz, Sz, t->cZ, im, oz, z);
-  vtg__point_mobility2(t->Ny, Sy, t->cY, im, oy, y);
-  vtg__point_mobility2(t->Nt, S, t->cT, im, ot, ph);
-  for (int i = 0; i < 2; ++i) {
-    out[3 * i] = t->cY * y[i];
-    out[3 * i + 1] = t->cZ * z[i];
-    out[3 * i + 2] = t->cT * ph[i];
-  }
-  return VTG_OK;
+  return rails_rate_sums(t, NULL, im, n, x, out, "vtg__track_rails_mobility");
 }
 
 /* point loads (fy, fz, mx) at x on nr rails: f_k += F phi_k(x) (the generalized forces of eqs. 5-7) */
