@@ -7,6 +7,8 @@
  *   convergence_track reduced    the reduced tracks of the coupled run's default case (shear branches dropped):
  *                                fewer rail modes against the full modal track of that case and against a
  *                                converged reference (docs/performance.md, "A cheaper track")
+ *   convergence_track residual   fewer torsion modes with the static flexibility of the dropped ones on the
+ *                                head-lateral receptance, against the full modal track (docs/performance.md)
  *   convergence_track window     shorter windows for the coupled run: the receptances at the wheel that comes
  *                                nearest to a window end, against a 24-slab window (docs/performance.md,
  *                                "A shorter window") */
@@ -86,6 +88,57 @@ static int reduced_receptance(vtg_context *ctx, const char *const *set, int nset
   vtg_track_destroy(t);
   vtg_params_destroy(p);
   return rc;
+}
+
+/* the static flexibility of the torsion modes above the first nt of the default case's track (0: the track's own
+ * count), rad/(N m), and the head's lever h (m) */
+static int torsion_tail(vtg_context *ctx, int nt, double *tail, double *h)
+{
+  vtg_params *p = NULL;
+  vtg_track *t = NULL;
+  char a[64];
+  snprintf(a, sizeof a, "track.rail.modes_torsion=%d", nt);
+  int rc = vtg_params_create(ctx, &p);
+  if (!rc) rc = vtg_params_assign(p, "track.rail.shear_branch=dropped");
+  if (!rc && nt > 0) rc = vtg_params_assign(p, a);
+  if (!rc) rc = vtg_params_get(p, "track.rail.head_to_shear_centre", h);
+  if (!rc) rc = vtg_track_create(ctx, p, &t);
+  if (!rc) rc = vtg_track_residual_flexibility(t, 2, tail);
+  if (rc) fprintf(stderr, "convergence_track: %s\n", vtg_context_last_message(ctx));
+  vtg_track_destroy(t);
+  vtg_params_destroy(p);
+  return rc;
+}
+
+/* Fewer torsion modes with the static flexibility of the dropped ones (between the kept count and the full track's)
+ * added to the head-lateral receptance, h^2 times the torsion tail (sin^2 averaged to 1/2): against the full modal
+ * track. A study for a residual-corrected contact, not a model of the coupled run. */
+static int residual_study(vtg_context *ctx)
+{
+  static double fre[4 * NF], fim[4 * NF], re[4 * NF], im[4 * NF];
+  double full_tail = 0, h = 0;
+  if (reduced_receptance(ctx, NULL, 0, fre, fim) || torsion_tail(ctx, 0, &full_tail, &h)) return 1;
+  const int counts[] = {1000, 700, 400};
+  printf("fewer torsion modes + the static flexibility of the dropped ones (h = %.4g m) on the head-lateral\n"
+         "receptance, against the full modal track (7.5 kHz); max to 2.5 kHz / max to 5 kHz / median\n", h);
+  printf("%-28s | %-26s %-26s\n", "variant", "head lateral fastener", "head lateral mid-span");
+  for (size_t c = 0; c < sizeof counts / sizeof counts[0]; ++c) {
+    char a[64];
+    snprintf(a, sizeof a, "track.rail.modes_torsion=%d", counts[c]);
+    const char *set[] = {a};
+    double tail = 0, hh = 0;
+    if (reduced_receptance(ctx, set, 1, re, im) || torsion_tail(ctx, counts[c], &tail, &hh)) return 1;
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1)
+        for (int p = 2; p < 4; ++p)
+          for (int i = 0; i < NF; ++i) re[p * NF + i] += h * h * (tail - full_tail);
+      printf("torsion %4d%-15s |", counts[c], pass ? " + residual" : "");
+      for (int p = 2; p < 4; ++p) print_errors(re, im, fre, fim, p);
+      printf("\n");
+      fflush(stdout);
+    }
+  }
+  return 0;
 }
 
 static int reduced_study(vtg_context *ctx)
@@ -184,6 +237,11 @@ int main(int argc, char **argv)
   for (int i = 0; i < NF; ++i) freq[i] = 50.0 * pow(100.0, i / (NF - 1.0));
   if (argc > 1 && strcmp(argv[1], "reduced") == 0) {
     int rc = reduced_study(ctx);
+    vtg_context_destroy(ctx);
+    return rc;
+  }
+  if (argc > 1 && strcmp(argv[1], "residual") == 0) {
+    int rc = residual_study(ctx);
     vtg_context_destroy(ctx);
     return rc;
   }
