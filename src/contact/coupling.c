@@ -68,7 +68,6 @@ void vtg_wheel_rail_coupling_destroy(vtg_wheel_rail_coupling *c)
   }
   vtg_irregularity_destroy(c->irr);
   vtg__free(c->wf);
-  vtg__free(c->wz);
   vtg__free(c->tw);
   vtg__free(c->names);
   vtg__free(c);

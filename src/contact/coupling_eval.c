@@ -92,11 +92,10 @@ int vtg__coupling_add_component(vtg_wheel_rail_coupling *c, vtg_system_builder *
   vtg_context *ctx = c->ctx;
   const size_t nout = N_OUT * c->nws;
   c->wf = vtg__calloc(ctx, c->ws_n_max, sizeof *c->wf);
-  c->wz = vtg__calloc(ctx, c->ws_n_max, sizeof *c->wz);
   c->tw = vtg__calloc(ctx, c->rail.n, sizeof *c->tw);
   c->names = vtg__calloc(ctx, nout, VTG__COUPLING_NAME);
   c->rail_unit = -1;
-  if (!c->wf || !c->wz || !c->tw || !c->names) return VTG_E_NOMEM;
+  if (!c->wf || !c->tw || !c->names) return VTG_E_NOMEM;
   const char *np[N_OUT * VTG__COUPLING_MAX_WS], *up[N_OUT * VTG__COUPLING_MAX_WS];
   for (size_t j = 0; j < c->nws; ++j) channel_names(c, j, np + N_OUT * j, up + N_OUT * j);
   /* the element name of the slab track's coupling stays "slab_track" (the element lists of earlier runs) */

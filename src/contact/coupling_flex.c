@@ -29,13 +29,15 @@ void vtg__flex_contact_free(vtg__flex_contact *fc)
   fc->work = NULL;
 }
 
-int vtg__flex_contact_state(vtg__flex_contact *fc, const double *q, const double *qd, double du[6], double extra[6])
+/* the contact points' elastic displacement and velocity at (q, qd), the spin rate shifted by `spin` */
+static int contact_motion(vtg__flex_contact *fc, const double *q, const double *qd, double spin, double du[6],
+                          double extra[6])
 {
   const size_t n = fc->n;
   double *qw = fc->work, *qdw = fc->work + n;
   memcpy(qw, q, n * sizeof *qw);
   memcpy(qdw, qd, n * sizeof *qdw);
-  qdw[VTG_WHEELSET_BETA] += fc->omega0; /* the running spin enters the convective terms of eq. 13 */
+  qdw[VTG_WHEELSET_BETA] += spin;
   for (int s = 0; s < 2; ++s) {
     const int pt = s == 0 ? VTG_WHEELSET_CONTACT_LEFT : VTG_WHEELSET_CONTACT_RIGHT;
     /* the full motion minus the rigid part, which the contact element computes itself (incl. the -Omega r0 psi
@@ -49,6 +51,20 @@ int vtg__flex_contact_state(vtg__flex_contact *fc, const double *q, const double
     }
   }
   return VTG_OK;
+}
+
+int vtg__flex_contact_state(vtg__flex_contact *fc, const double *q, const double *qd, double du[6], double extra[6])
+{
+  /* the running spin enters the convective terms of eq. 13 */
+  return contact_motion(fc, q, qd, fc->omega0, du, extra);
+}
+
+int vtg__flex_contact_rate(vtg__flex_contact *fc, const double *q, const double *a, double extra[6])
+{
+  /* the elastic velocity is linear in the velocities at fixed q: with the accelerations in their place and no
+   * running spin it is the Jacobian times a */
+  double du[6];
+  return contact_motion(fc, q, a, 0.0, du, extra);
 }
 
 int vtg__flex_contact_forces(const vtg__flex_contact *fc, const double load[12], double *f)

@@ -44,12 +44,7 @@ static int rates(vtg_wheel_rail_coupling *st, size_t j, const double *q, const d
   *flex = st->ws[j].flex.ws != NULL;
   if (*flex) {
     /* the elastic velocity at the contacts is linear in the velocities at fixed q: its Jacobian times a */
-    double du[6], e0[6];
-    const double *wq = q + st->ws[j].first;
-    vtg__flex_contact *fc = &st->ws[j].flex;
-    if ((rc = vtg__flex_contact_state(fc, wq, wa, du, extra))) return rc;
-    if ((rc = vtg__flex_contact_state(fc, wq, st->wz, du, e0))) return rc;
-    for (int k = 0; k < 6; ++k) extra[k] -= e0[k];
+    if ((rc = vtg__flex_contact_rate(&st->ws[j].flex, q + st->ws[j].first, wa, extra))) return rc;
   }
   double ev[6];
   if ((rc = vtg__track_rails_rate(st->track, a + st->rail.first, st->rail.n, x, ev))) return rc;

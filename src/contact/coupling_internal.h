@@ -31,6 +31,9 @@ void vtg__flex_contact_free(vtg__flex_contact *fc);
 /* Elastic displacement du (left xyz, right xyz; m) and elastic velocity extra (VTG_EXTRA_N per side; m/s) of the
  * contact points: the point kinematics of Wang et al. eq. 13 minus their rigid-body part. No allocation. */
 int vtg__flex_contact_state(vtg__flex_contact *fc, const double *q, const double *qd, double du[6], double extra[6]);
+/* The rate of the contact points' elastic velocity for the accelerations a at fixed q (the Jacobian of extra in
+ * the velocities times a: the implicit creep update's slip accelerations, coupling_implicit.c). */
+int vtg__flex_contact_rate(vtg__flex_contact *fc, const double *q, const double *a, double extra[6]);
 /* f (n values, overwritten) = generalized forces of the wheel loads load[12] of vtg_wheel_rail_evaluate (about
  * the geometric centre) applied at the nominal contact points. No allocation. */
 int vtg__flex_contact_forces(const vtg__flex_contact *fc, const double load[12], double *f);
@@ -65,7 +68,7 @@ struct vtg_wheel_rail_coupling {
   char *names;                       /* output channel names, VTG__COUPLING_NAME apart */
   /* the linearly-implicit creep update on the slab track (coupling_implicit.c): workspaces, the rails' point
    * mobility under each wheelset (left Y, Z, roll, then right) and where it was taken */
-  double *tw, *wz;                   /* rail.n, ws_n_max (zeros) */
+  double *tw;                        /* rail.n */
   double mob[VTG__COUPLING_MAX_WS][6], mob_x[VTG__COUPLING_MAX_WS];
   int mob_ok[VTG__COUPLING_MAX_WS], rail_unit; /* rail_unit: 1 / mass = 1 over the rail block (-1: not yet known) */
 };
