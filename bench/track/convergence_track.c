@@ -71,38 +71,51 @@ static void print_errors(const double *re, const double *im, const double *rre, 
   printf(" %7.2f%% %7.2f%% %7.3f%% ", 100 * mx25, 100 * mx, 100 * e[NF / 2]);
 }
 
-/* vertical and head-lateral receptances (the wheel's view) at a fastener and mid-span of the default case's
- * track (shear branches dropped) with the assignments set[0..nset) */
-static int reduced_receptance(vtg_context *ctx, const char *const *set, int nset, double *re, double *im)
+/* The default case's track (shear branches dropped) with the assignments set[0..nset); *h (may be NULL): the
+ * head's lever track.rail.head_to_shear_centre. The caller destroys *p and *t (also on failure). */
+static int default_track(vtg_context *ctx, const char *const *set, int nset, vtg_params **p, vtg_track **t, double *h)
+{
+  int rc = vtg_params_create(ctx, p);
+  if (!rc) rc = vtg_params_assign(*p, "track.rail.shear_branch=dropped");
+  for (int i = 0; !rc && i < nset; ++i) rc = vtg_params_assign(*p, set[i]);
+  if (!rc && h) rc = vtg_params_get(*p, "track.rail.head_to_shear_centre", h);
+  if (!rc) rc = vtg_track_create(ctx, *p, t);
+  if (rc) fprintf(stderr, "convergence_track: %s\n", vtg_context_last_message(ctx));
+  return rc;
+}
+
+/* vertical and head-lateral receptances (the wheel's view) at the fastener x and the mid-span after it of the
+ * default case's track with the assignments set[0..nset) */
+static int point_receptances(vtg_context *ctx, const char *const *set, int nset, double x, double *re, double *im)
 {
   vtg_params *p = NULL;
   vtg_track *t = NULL;
-  int rc = vtg_params_create(ctx, &p);
-  if (!rc) rc = vtg_params_assign(p, "track.rail.shear_branch=dropped");
-  for (int i = 0; !rc && i < nset; ++i) rc = vtg_params_assign(p, set[i]);
-  if (!rc) rc = vtg_track_create(ctx, p, &t);
-  double x[4] = {0.0, 0.325, 0.0, 0.325};
-  int dirs[4] = {VTG_TRACK_VERTICAL, VTG_TRACK_VERTICAL, VTG_TRACK_LATERAL_HEAD, VTG_TRACK_LATERAL_HEAD};
-  if (!rc) rc = vtg_track_receptance(t, 4, x, dirs, NF, freq, re, im);
+  int rc = default_track(ctx, set, nset, &p, &t, NULL);
+  const double xs[4] = {x, x + 0.325, x, x + 0.325};
+  const int dirs[4] = {VTG_TRACK_VERTICAL, VTG_TRACK_VERTICAL, VTG_TRACK_LATERAL_HEAD, VTG_TRACK_LATERAL_HEAD};
+  if (!rc) rc = vtg_track_receptance(t, 4, xs, dirs, NF, freq, re, im);
   if (rc) fprintf(stderr, "convergence_track: %s\n", vtg_context_last_message(ctx));
   vtg_track_destroy(t);
   vtg_params_destroy(p);
   return rc;
 }
 
+/* the same at the window centre (a fastener) */
+static int reduced_receptance(vtg_context *ctx, const char *const *set, int nset, double *re, double *im)
+{
+  return point_receptances(ctx, set, nset, 0.0, re, im);
+}
+
 /* the static flexibility of the torsion modes above the first nt of the default case's track (0: the track's own
- * count), rad/(N m), and the head's lever h (m) */
+ * count), rad/(N m), and the head's lever h (m; may be NULL) */
 static int torsion_tail(vtg_context *ctx, int nt, double *tail, double *h)
 {
   vtg_params *p = NULL;
   vtg_track *t = NULL;
   char a[64];
   snprintf(a, sizeof a, "track.rail.modes_torsion=%d", nt);
-  int rc = vtg_params_create(ctx, &p);
-  if (!rc) rc = vtg_params_assign(p, "track.rail.shear_branch=dropped");
-  if (!rc && nt > 0) rc = vtg_params_assign(p, a);
-  if (!rc) rc = vtg_params_get(p, "track.rail.head_to_shear_centre", h);
-  if (!rc) rc = vtg_track_create(ctx, p, &t);
+  const char *set[] = {a};
+  int rc = default_track(ctx, set, nt > 0 ? 1 : 0, &p, &t, h);
   if (!rc) rc = vtg_track_residual_flexibility(t, 2, tail);
   if (rc) fprintf(stderr, "convergence_track: %s\n", vtg_context_last_message(ctx));
   vtg_track_destroy(t);
@@ -126,8 +139,8 @@ static int residual_study(vtg_context *ctx)
     char a[64];
     snprintf(a, sizeof a, "track.rail.modes_torsion=%d", counts[c]);
     const char *set[] = {a};
-    double tail = 0, hh = 0;
-    if (reduced_receptance(ctx, set, 1, re, im) || torsion_tail(ctx, counts[c], &tail, &hh)) return 1;
+    double tail = 0;
+    if (reduced_receptance(ctx, set, 1, re, im) || torsion_tail(ctx, counts[c], &tail, NULL)) return 1;
     for (int pass = 0; pass < 2; ++pass) {
       if (pass == 1)
         for (int p = 2; p < 4; ++p)
@@ -181,19 +194,7 @@ static int window_receptance(vtg_context *ctx, int slabs, double x0, double x, d
   snprintf(a, sizeof a, "track.window_slabs=%d", slabs);
   snprintf(b, sizeof b, "track.window_start=%.17g", x0);
   const char *set[] = {a, b};
-  vtg_params *p = NULL;
-  vtg_track *t = NULL;
-  int rc = vtg_params_create(ctx, &p);
-  if (!rc) rc = vtg_params_assign(p, "track.rail.shear_branch=dropped");
-  for (int i = 0; !rc && i < 2; ++i) rc = vtg_params_assign(p, set[i]);
-  if (!rc) rc = vtg_track_create(ctx, p, &t);
-  double xs[4] = {x, x + 0.325, x, x + 0.325};
-  int dirs[4] = {VTG_TRACK_VERTICAL, VTG_TRACK_VERTICAL, VTG_TRACK_LATERAL_HEAD, VTG_TRACK_LATERAL_HEAD};
-  if (!rc) rc = vtg_track_receptance(t, 4, xs, dirs, NF, freq, re, im);
-  if (rc) fprintf(stderr, "convergence_track: %s\n", vtg_context_last_message(ctx));
-  vtg_track_destroy(t);
-  vtg_params_destroy(p);
-  return rc;
+  return point_receptances(ctx, set, 2, x, re, im);
 }
 
 /* The coupled run keeps the loads' centre within half a slab pitch of the window centre (docs/track.md, "Runs of
