@@ -20,7 +20,7 @@ int vtg__system_profile_enable(vtg_system *sys, int on)
 {
   if (!sys) return vtg__fail(NULL, VTG_E_INVALID_ARG, "vtg__system_profile_enable: sys is NULL");
   if (on) {
-    const size_t n = 3 * sys->m.n_el + 3;
+    const size_t n = 3 * sys->m.n_el + 2; /* per element 3, then the right-hand side and the elements' loop */
     if (!sys->prof) {
       sys->prof = vtg__calloc(sys->m.ctx, n, sizeof(double));
       if (!sys->prof) return VTG_E_NOMEM;

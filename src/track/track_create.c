@@ -297,8 +297,8 @@ static int build_workspaces(vtg_track *t)
   t->fold_sy = vtg__calloc(ctx, t->Ny, sizeof(double));
   t->cache_w = t->rot ? NULL : vtg__calloc(ctx, VTG__EVAL_CACHE * 2 * (t->Nz + t->Ny), sizeof(double));
   if (!t->fold || !t->dout || !t->vz || !t->vp || !t->vy || !t->Fz || !t->Mt || !t->Fy || !t->zero || !t->shift_tmp ||
-      !t->shift_sin || !t->shift_alt || !t->shift_rm || !t->shift_rp || !t->cache_s || !t->cache_c || !t->slab_y || !t->slab_yd || !t->slab_F || !t->fold_s ||
-      !t->kplus || !t->fold_sz || !t->fold_sy || (!t->rot && !t->cache_w))
+      !t->shift_sin || !t->shift_alt || !t->shift_rm || !t->shift_rp || !t->cache_s || !t->cache_c || !t->slab_y ||
+      !t->slab_yd || !t->slab_F || !t->fold_s || !t->kplus || !t->fold_sz || !t->fold_sy || (!t->rot && !t->cache_w))
     return VTG_E_NOMEM;
   for (size_t k = 1; k <= t->Nmax; ++k) {
     double sg = 0.0;
