@@ -80,7 +80,8 @@ const vtg_param_def vtg__contact_param_table[] = {
            "contact.creep.implicit = on: the creep damping's rate x dt at a contact after the implicit update; a "
            "contact whose rate x dt is below it is left explicit",
            "numerical choice (docs/timestep.md §8): half of Zhai's limit 2 / (1 + 2 phi) = 1 for phi = 0.5, leaving "
-           "room for the fastener pads' damping (0.24 at dt = 1e-5 s); a smaller value adds first-order error"),
+           "room for the fastener pads' damping (0.24 at dt = 1e-5 s); a smaller value adds error (target 0.25: "
+           "+3.7 % at dt = 2e-5 s, docs/timestep.md §9)"),
   /* tables and conicity */
   VTG_REAL("contact.table.y_max", "m", 0.02, 0.002, 0.05,
            "half range of the wheel's lateral offset relative to its rail in the contact table",

@@ -13,7 +13,8 @@
  * h = dt / target - 1 / lambda, and no correction where lambda dt is below the target already. The fixed points are
  * those of the explicit update (dF = 0 when the slip acceleration vanishes), so the quasi-static creep forces are
  * unchanged; the fast relaxation of the slip (time constant 1/lambda, a few microseconds) is slowed to
- * 1/lambda + h, which costs a first-order error in dt of the lateral figures (docs/timestep.md §8).
+ * 1/lambda + h, which costs an error of the lateral figures that grows with h, measured about like dt^2 at the
+ * default target (docs/timestep.md §8, §9).
  * W keeps the rail side along the lateral tangent only: the rail has no longitudinal coordinate, and the wheelset's
  * own mobility (1/m ~ 5e-4 1/kg against the rail head's 0.1-0.5 1/kg) changes the rate by < 1 %. */
 #include <math.h>

@@ -11,7 +11,7 @@
  * rails' bending branches only (track.rail.shear_branch = dropped: every summary figure within 0.11 % of the
  * full Timoshenko rail at the same dt, docs/performance.md) and dt = 1.25e-5 s. The creep forces' velocity
  * dependence is integrated linearly-implicitly at each contact (contact.creep.implicit = on), so the step is not
- * bound by the creep-damping limit (1.014e-5 s explicit at 300 km/h); its first-order error sets the step: at
+ * bound by the creep-damping limit (1.014e-5 s explicit at 300 km/h); its error (about like dt^2) sets the step: at
  * 1.25e-5 s every summary figure is within 0.59 % of explicit runs at 1.25e-6-2.5e-6 s at 100-350 km/h with both
  * wheelset models, 1.5e-5 s reaches 0.86 % and 2e-5 s 1.5 % (docs/timestep.md §9); 1.25e-5 s is 4 steps per
  * 20 kHz sample.
