@@ -393,13 +393,19 @@ def channels_path(case_dir):
 
 
 def _read_binary(path):
-    """A .vtgb file as (header, {column: list of floats}), 't' named 'time_s' as in channels_header."""
+    """A .vtgb file as (header, vtgear.channels record), 't' named 'time_s' in the header as in channels_header."""
     try:
         rec = import_vtgear().channels.read(path)
     except (OSError, ValueError) as exc:
         raise StudyError("%s: %s" % (path, exc))
     header = ["time_s" if n.strip() == "t" else n.strip() for n in rec.names]
     return header, rec
+
+
+def _binary_columns(header, rec, columns=None):
+    """{column: [float, ...]} of a record read by _read_binary (only the named columns when given)."""
+    want = range(len(header)) if columns is None else [header.index(c) for c in columns if c in header]
+    return {header[i]: [float(v) for v in rec.column(i)] for i in want}
 
 def _data_lines(f):
     """The lines of a channel file that are not comments (the solver's CSV writer adds '# ...' lines
@@ -422,9 +428,7 @@ def channels_header(path):
 def read_channels(path, columns=None):
     """A channel file (.csv or .vtgb) as {column: [float, ...]} (only the named columns when given)."""
     if path.endswith(".vtgb"):
-        header, rec = _read_binary(path)
-        want = range(len(header)) if columns is None else [header.index(c) for c in columns if c in header]
-        return {header[i]: [float(v) for v in rec.column(i)] for i in want}
+        return _binary_columns(*_read_binary(path), columns)
     header = channels_header(path)
     want = range(len(header)) if columns is None else [header.index(c) for c in columns if c in header]
     data = {header[i]: [] for i in want}
@@ -494,8 +498,13 @@ def derived_metrics(case_dir, duration):
     """Over the statistics window (the last duration_s of the channel file), what summary.json does not hold:
     RMS and standard deviation of the wheel-rail forces, standard deviation of the DMF and LCFs."""
     path = channels_path(case_dir)
-    cols = resolve_wheel_rail(channels_header(path))
-    data = read_channels(path, ["time_s"] + list(cols.values()) + list(STD_CHANNELS))
+    if path.endswith(".vtgb"):  # one read of the file for the header and the columns
+        header, rec = _read_binary(path)
+        cols = resolve_wheel_rail(header)
+        data = _binary_columns(header, rec, ["time_s"] + list(cols.values()) + list(STD_CHANNELS))
+    else:
+        cols = resolve_wheel_rail(channels_header(path))
+        data = read_channels(path, ["time_s"] + list(cols.values()) + list(STD_CHANNELS))
     i0 = window(data.get("time_s", []), duration)
     out = {}
     for key, col in sorted(cols.items()):
