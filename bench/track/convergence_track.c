@@ -236,20 +236,21 @@ int main(int argc, char **argv)
   vtg_context *ctx = NULL;
   vtg_context_create(&ctx);
   for (int i = 0; i < NF; ++i) freq[i] = 50.0 * pow(100.0, i / (NF - 1.0));
-  if (argc > 1 && strcmp(argv[1], "reduced") == 0) {
-    int rc = reduced_study(ctx);
+  if (argc > 1) { /* a study by name: one of the modes of the file comment */
+    static const struct {
+      const char *name;
+      int (*run)(vtg_context *);
+    } modes[] = {{"reduced", reduced_study}, {"residual", residual_study}, {"window", window_study}};
+    for (size_t m = 0; m < sizeof modes / sizeof modes[0]; ++m)
+      if (strcmp(argv[1], modes[m].name) == 0) {
+        int rc = modes[m].run(ctx);
+        vtg_context_destroy(ctx);
+        return rc;
+      }
+    fprintf(stderr, "convergence_track: unknown study '%s' (none for the defaults, reduced, residual or window)\n",
+            argv[1]);
     vtg_context_destroy(ctx);
-    return rc;
-  }
-  if (argc > 1 && strcmp(argv[1], "residual") == 0) {
-    int rc = residual_study(ctx);
-    vtg_context_destroy(ctx);
-    return rc;
-  }
-  if (argc > 1 && strcmp(argv[1], "window") == 0) {
-    int rc = window_study(ctx);
-    vtg_context_destroy(ctx);
-    return rc;
+    return 2;
   }
   static double rre[4 * NF], rim[4 * NF], re[4 * NF], im[4 * NF];
   const int ref_slabs = 12;

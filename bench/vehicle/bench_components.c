@@ -9,23 +9,14 @@
  *
  * Defaults 0.3 s, 300 km/h, slab, flexible. Figures only, no timed assertion. OPENBLAS_NUM_THREADS=1 for one
  * core. */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "bench_case.h"
 #include "solver/profile.h"
 #include "vehicle/vehicle_internal.h"
 
 #define MAX_ROWS 64
-
-static double now(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* one run of case c, profiled or not: seconds of the integration, the steps, and (profiled) the rows */
 static int run_once(const bench_case *c, int profiled, double *secs, double *steps, vtg__profile_row *rows,
@@ -39,9 +30,9 @@ static int run_once(const bench_case *c, int profiled, double *secs, double *ste
   if (make_run(ctx, p, c, 0, &run)) goto out;
   vtg_system *sys = vtg__vehicle_run_system(run);
   if (profiled && vtg__system_profile_enable(sys, 1)) goto out;
-  double dt = 0.0, t0 = now();
+  double dt = 0.0, t0 = vtg__profile_now(); /* the profile's clock */
   if (vtg_vehicle_run_execute(run, NULL, NULL)) goto out;
-  *secs = now() - t0;
+  *secs = vtg__profile_now() - t0;
   vtg_vehicle_run_summary(run, "dt_s", &dt);
   *steps = (0.1 + c->duration) / dt;
   if (profiled) *nrows = vtg__system_profile_rows(sys, rows, MAX_ROWS, rhs);
