@@ -43,7 +43,8 @@ typedef struct vtg_integrator vtg_integrator;
 /**
  * Create an integrator for @p sys from `solver.*` keys (integrator, dt, zhai_psi, zhai_phi,
  * newmark_gamma, newmark_beta, newmark_tol, newmark_max_iter, stability_check). For Zhai the step is
- * checked against the stable step of the system's highest frequency (vtg_system_frequency_estimate):
+ * checked against the stable step of the system's highest frequency (vtg_system_frequency_estimate;
+ * its power iteration runs only when the Gershgorin upper bound alone does not prove the step stable):
  * `solver.stability_check` = error fails with VTG_E_UNSTABLE, = warn logs a warning, = off skips.
  * The system must outlive the integrator; @p ctx must be the system's context.
  * @return VTG_OK, VTG_E_INVALID_ARG (NULL, or another context), VTG_E_UNSTABLE (dt above the limit; the message gives

@@ -691,18 +691,13 @@ static void scaled_k(vtg_system *sys, const double *x, double *y)
   for (size_t i = 0; i < n; ++i) y[i] /= sqrt(m->mass[i]);
 }
 
-int vtg_system_frequency_estimate(vtg_system *sys, double *omega_max, double *omega_bound, double *rate_max)
+/* Gershgorin: lambda <= max_i sum_j |A_ij|, A = M^-1/2 K_ref M^-1/2 (dense blocks and rank-one hints included),
+ * and the largest relaxation rate of the internal states; computed once (the reference matrices never change) */
+static void frequency_bound(vtg_system *sys)
 {
-  if (!sys) return vtg__fail(NULL, VTG_E_INVALID_ARG, "vtg_system_frequency_estimate: sys is NULL");
-  if (sys->freq_cached) {
-    if (omega_max) *omega_max = sys->freq_est;
-    if (omega_bound) *omega_bound = sys->freq_bound;
-    if (rate_max) *rate_max = sys->rate_bound;
-    return VTG_OK;
-  }
+  if (sys->bound_cached) return;
   const vtg__model *m = &sys->m;
   size_t n = m->n_dof;
-  /* Gershgorin: lambda <= max_i sum_j |A_ij|, A = M^-1/2 K_ref M^-1/2 (dense blocks included) */
   double *rs = sys->w1;
   for (size_t i = 0; i < n; ++i) {
     double s = 0.0;
@@ -728,6 +723,34 @@ int vtg_system_frequency_estimate(vtg_system *sys, double *omega_max, double *om
   double gmax = 0.0;
   for (size_t i = 0; i < n; ++i)
     if (rs[i] > gmax) gmax = rs[i];
+  double rmax = 0.0;
+  for (size_t e = 0; e < m->n_el; ++e)
+    if (m->el[e].rate_max > rmax) rmax = m->el[e].rate_max;
+  sys->freq_bound = sqrt(gmax);
+  sys->rate_bound = rmax;
+  sys->bound_cached = 1;
+}
+
+int vtg__system_frequency_bound(vtg_system *sys, double *omega_bound, double *rate_max)
+{
+  frequency_bound(sys);
+  *omega_bound = sys->freq_bound;
+  *rate_max = sys->rate_bound;
+  return VTG_OK;
+}
+
+int vtg_system_frequency_estimate(vtg_system *sys, double *omega_max, double *omega_bound, double *rate_max)
+{
+  if (!sys) return vtg__fail(NULL, VTG_E_INVALID_ARG, "vtg_system_frequency_estimate: sys is NULL");
+  frequency_bound(sys);
+  if (sys->freq_cached) {
+    if (omega_max) *omega_max = sys->freq_est;
+    if (omega_bound) *omega_bound = sys->freq_bound;
+    if (rate_max) *rate_max = sys->rate_bound;
+    return VTG_OK;
+  }
+  const vtg__model *m = &sys->m;
+  size_t n = m->n_dof;
   /* power iteration with the Rayleigh quotient, deterministic start vector */
   double *x = sys->w1, *y = sys->f;
   uint64_t seed = 0x9E3779B97F4A7C15ull;
@@ -763,20 +786,15 @@ int vtg_system_frequency_estimate(vtg_system *sys, double *omega_max, double *om
     }
     lam = lam_new;
   }
-  double rmax = 0.0;
-  for (size_t e = 0; e < m->n_el; ++e)
-    if (m->el[e].rate_max > rmax) rmax = m->el[e].rate_max;
   if (!converged)
     vtg__log(m->ctx, VTG_LOG_INFO,
              "vtg_system_frequency_estimate: power iteration not converged in %d iterations (close top frequencies): "
              "estimate %.6g rad/s (from below), Gershgorin bound %.6g rad/s",
-             it, sqrt(fabs(lam)), sqrt(gmax));
+             it, sqrt(fabs(lam)), sys->freq_bound);
   sys->freq_est = sqrt(fabs(lam));
-  sys->freq_bound = sqrt(gmax);
-  sys->rate_bound = rmax;
   sys->freq_cached = 1;
   if (omega_max) *omega_max = sys->freq_est;
   if (omega_bound) *omega_bound = sys->freq_bound;
-  if (rate_max) *rate_max = rmax;
+  if (rate_max) *rate_max = sys->rate_bound;
   return VTG_OK;
 }

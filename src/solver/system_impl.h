@@ -161,7 +161,8 @@ struct vtg_system {
   double *f; /* force workspace */
   double *w1, *w2; /* estimate workspaces */
   uint64_t state_version;
-  int freq_cached; /* the reference matrices never change after build: estimate once */
+  int freq_cached;  /* the reference matrices never change after build: estimate once */
+  int bound_cached; /* the same for the Gershgorin bound and the rate alone */
   double freq_est, freq_bound, rate_bound;
   int evaluated;
   vtg__channel *ch;
@@ -195,6 +196,9 @@ int vtg__elements_reference(const vtg__model *m,
 
 /* Right-hand side at (t, q, qd, s): accelerations qdd, state derivatives sdot, element outputs into
  * sys->out. Allocates nothing. Errors name the time, DOF or element. */
+/* The Gershgorin bound of the highest frequency (rad/s) and the largest relaxation rate (1/s) of
+ * vtg_system_frequency_estimate without its power iteration (which costs about 0.15 s on the default case) */
+int vtg__system_frequency_bound(vtg_system *sys, double *omega_bound, double *rate_max);
 int vtg__system_rhs(vtg_system *sys, double t, const double *q, const double *qd, const double *s, double *qdd,
                     double *sdot, const char *func);
 /* Total generalized force (no division by the mass) at the given state into f, sdot as above. */
