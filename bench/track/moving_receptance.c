@@ -1,0 +1,307 @@
+/* What a moving wheel sees of the slab track, against what a model fitted to the track at rest would give
+ * (docs/performance.md, "Tried: a state-space fit of the point receptances", the moving load).
+ *
+ * A harmonic point load F e^{i w t} moves with the speed V along the left rail of the coupled run's default case
+ * track (vtg_vehicle_default_case: shear branches dropped, its window, the window following the load). The rail's
+ * response under the load, u(t), is computed in the time domain (two runs, cos and sin, velocity Verlet with a
+ * predicted velocity for the pad damping, dt about 5e-6 s; a smooth ramp over 0.02 s, then 0.1 s of settling)
+ * and demodulated: u(t) e^{-i w t} / F is periodic with the slab passing period T = slab pitch / V, so
+ *
+ *     u(t) / F = e^{i w t} sum_n U_n e^{i n 2 pi t / T}
+ *
+ * with U_0 the moving load's mean receptance and U_n (n != 0) its sidebands (n = 10, 20, ...: the fastener
+ * passing). Each U_n is taken over the second and the third slab period after settling; their difference shows
+ * what is left of the transient.
+ *
+ * Against it, two models built from the receptance at rest H(x, w) (vtg_track_receptance at 32 points per bay
+ * over one slab): any model with the poles of the track at rest and position-dependent weights reproduces H(x, w)
+ * for a load at rest at x. With the weights on the output side (the frozen receptance) the moving load gives
+ * U_n = the n-th Fourier coefficient of H(x(t), w) over the slab; with the weights on the input side it gives the
+ * n-th coefficient of H(x, w + n 2 pi / T). Both give the same U_0: the receptance at rest averaged over the slab.
+ * Printed per frequency: |U_0| / |mean H| - 1 and the phase difference, the sideband share, the error of each
+ * model over every harmonic |n| <= NH, and the transient residue.
+ *
+ * usage: moving_receptance [SPEED_KMH [vertical|lateral_head|torsion|all [FREQS_HZ [DT_S [KEY=VALUE ...]
+ *                          [--out=FILE] [--input-side]]]]]
+ *   SPEED_KMH 300 by default; 0 holds the load over the fastener at x = 0 (check against vtg_track_receptance);
+ *   FREQS_HZ a comma list (default 50, 100, 200, 400, 700, 1000, 1500, 2000, 2500, 3000, 4000, 5000);
+ *   DT_S the largest step (5e-6 s; the step divides the slab passing period); KEY=VALUE registry assignments on
+ *   top of the default case (a reduced or converged track); --out=FILE writes the moving load's U_n, one line
+ *   "direction f_Hz n re im" each (direction 0 vertical, 2 torsion, 3 lateral at the head), and skips the
+ *   models at rest (compare two tracks in motion: bench/track/moving_compare.py).
+ *   --input-side also evaluates the model with the weights on the input side (the receptances at rest at the
+ *   2 NH + 1 shifted frequencies: about 20 s more per frequency).
+ * Takes about 4 s per frequency and direction at 300 km/h (1.6 s with --out). */
+#define _GNU_SOURCE
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vtgear/vtgear.h"
+
+#define NH 30        /* harmonics of the slab passing compared: |n| <= NH (n = 10, 20, 30 the fastener passing) */
+#define PER_BAY 32   /* points per fastener bay of the receptance at rest */
+#define MAXF 64
+
+typedef double complex cplx;
+
+typedef struct {
+  vtg_context *ctx;
+  vtg_params *p;
+  double spacing, pitch, h; /* fastener spacing, slab pitch, head to shear centre (m) */
+  int per_slab;             /* fasteners per slab */
+  FILE *out;                /* --out: the moving load's U_n, no models at rest */
+} setup;
+
+static int fail(setup *s, const char *what)
+{
+  fprintf(stderr, "moving_receptance: %s: %s\n", what, vtg_context_last_message(s->ctx));
+  return 1;
+}
+
+static int make_setup(setup *s)
+{
+  double nf = 0;
+  int rc = vtg_context_create(&s->ctx);
+  if (!rc) rc = vtg_params_create(s->ctx, &s->p);
+  if (!rc) rc = vtg_vehicle_default_case(s->p);
+  if (!rc) rc = vtg_params_get(s->p, "track.slab.fasteners", &nf);
+  if (!rc) rc = vtg_params_get(s->p, "track.fastener.spacing", &s->spacing);
+  if (!rc) rc = vtg_params_get(s->p, "track.rail.head_to_shear_centre", &s->h);
+  s->per_slab = (int)nf;
+  s->pitch = nf * s->spacing;
+  return rc;
+}
+
+/* the load of direction d (0 vertical, 3 lateral at the head, 2 torsion) and the matching displacement */
+static void load_of(const setup *s, int d, double F, double *fy, double *fz, double *mx)
+{
+  *fy = d == VTG_TRACK_LATERAL_HEAD ? F : 0.0;
+  *fz = d == VTG_TRACK_VERTICAL ? F : 0.0;
+  *mx = d == VTG_TRACK_TORSION ? F : d == VTG_TRACK_LATERAL_HEAD ? -s->h * F : 0.0;
+}
+
+static double response_of(const setup *s, int d, const double *ev)
+{
+  if (d == VTG_TRACK_VERTICAL) return ev[VTG_TRACK_EVAL_Z];
+  if (d == VTG_TRACK_TORSION) return ev[VTG_TRACK_EVAL_PHI];
+  return ev[VTG_TRACK_EVAL_Y] - s->h * ev[VTG_TRACK_EVAL_PHI];
+}
+
+/* u(t) under F(t) = ramp(t) cos(w t + phase) moving from x = 0 at V, sampled over the last nrec steps */
+static int simulate(setup *s, int d, double V, double w, double phase, double dt, size_t nset, size_t nrec, double *u)
+{
+  vtg_track *t = NULL;
+  if (vtg_track_create(s->ctx, s->p, &t)) return fail(s, "vtg_track_create");
+  size_t n = vtg_track_dof_count(t);
+  double *q = calloc(n, sizeof *q), *qd = calloc(n, sizeof *qd), *a = calloc(n, sizeof *a), *v = calloc(n, sizeof *v);
+  const double ramp = 0.02;
+  int rc = (!q || !qd || !a || !v) ? 1 : 0;
+  double ev[VTG_TRACK_EVAL_COUNT], fy, fz, mx;
+  for (size_t k = 0; !rc && k < nset + nrec; ++k) {
+    double time = k * dt, x = V * time;
+    int shifted = 0;
+    if (k > 0) {
+      for (size_t i = 0; i < n; ++i) qd[i] += 0.5 * dt * a[i], q[i] += dt * qd[i];
+      rc = vtg_track_follow(t, x, x, q, qd, n, &shifted);
+      for (size_t i = 0; i < n; ++i) v[i] = qd[i] + (shifted ? 0.0 : 0.5 * dt * a[i]); /* predicted velocity */
+    }
+    double g = time < ramp ? 0.5 - 0.5 * cos(M_PI * time / ramp) : 1.0;
+    load_of(s, d, g * cos(w * time + phase), &fy, &fz, &mx);
+    if (!rc) rc = vtg_track_forces(t, time, q, v, n, a);
+    if (!rc) rc = vtg_track_point_load(t, 0, x, fy, fz, mx, a, n);
+    if (!rc && k > 0)
+      for (size_t i = 0; i < n; ++i) qd[i] += 0.5 * dt * a[i];
+    if (!rc && k >= nset) {
+      rc = vtg_track_rail_eval(t, q, qd, n, 0, x, ev);
+      u[k - nset] = response_of(s, d, ev);
+      if (!isfinite(u[k - nset])) {
+        fprintf(stderr, "moving_receptance: non-finite response at t = %g s\n", time);
+        rc = 1;
+      }
+    }
+  }
+  if (rc && vtg_context_last_message(s->ctx)[0]) fail(s, "simulation");
+  free(q), free(qd), free(a), free(v);
+  vtg_track_destroy(t);
+  return rc ? 1 : 0;
+}
+
+/* the receptance at rest at the np points x, directions d, frequency f (Hz), window as the simulation starts */
+static int at_rest(setup *s, int d, size_t np, const double *x, double f, cplx *H)
+{
+  vtg_track *t = NULL;
+  if (vtg_track_create(s->ctx, s->p, &t)) return fail(s, "vtg_track_create");
+  int rc = 0;
+  for (size_t p0 = 0; !rc && p0 < np; p0 += 16) {
+    size_t m = np - p0 < 16 ? np - p0 : 16;
+    int dirs[16];
+    double re[16], im[16];
+    for (size_t i = 0; i < m; ++i) dirs[i] = d;
+    rc = vtg_track_receptance(t, m, x + p0, dirs, 1, &f, re, im);
+    for (size_t i = 0; !rc && i < m; ++i) H[p0 + i] = re[i] + I * im[i];
+  }
+  vtg_track_destroy(t);
+  return rc ? fail(s, "vtg_track_receptance") : 0;
+}
+
+/* the n-th Fourier coefficient of samples z_0..z_{N-1} over one period */
+static cplx coefficient(const cplx *z, size_t N, int n)
+{
+  cplx c = 0;
+  for (size_t j = 0; j < N; ++j) c += z[j] * cexp(-I * 2.0 * M_PI * n * (double)j / (double)N);
+  return c / (double)N;
+}
+
+static double norm_diff(const cplx *a, const cplx *b, int nh)
+{
+  double e = 0, r = 0;
+  for (int n = -nh; n <= nh; ++n) e += pow(cabs(a[n + NH] - b[n + NH]), 2), r += pow(cabs(a[n + NH]), 2);
+  return sqrt(e / r);
+}
+
+static int one_frequency(setup *s, int d, double V, double f, double dt_max, int input_side)
+{
+  const double w = 2.0 * M_PI * f;
+  const int G = PER_BAY * s->per_slab;
+  double T = V > 0 ? s->pitch / V : 0.05;
+  size_t nT = (size_t)ceil(T / dt_max);
+  double dt = T / nT;
+  size_t nset = (size_t)ceil(0.12 / T) * nT; /* a whole number of periods: x = 0 mod pitch at the record's start */
+  size_t nrec = 2 * nT;
+  double *uc = malloc(nrec * sizeof *uc), *us = malloc(nrec * sizeof *us);
+  cplx *z = malloc(nrec * sizeof *z), *H = malloc((size_t)G * sizeof *H), *hx = malloc((size_t)G * sizeof *hx);
+  double *xs = malloc((size_t)G * sizeof *xs);
+  int rc = !uc || !us || !z || !H || !hx || !xs;
+  if (!rc) rc = simulate(s, d, V, w, 0.0, dt, nset, nrec, uc);
+  if (!rc) rc = simulate(s, d, V, w, -0.5 * M_PI, dt, nset, nrec, us);
+  if (rc) goto done;
+  for (size_t j = 0; j < nrec; ++j) z[j] = (uc[j] + I * us[j]) * cexp(-I * w * (double)(nset + j) * dt);
+  cplx U[2 * NH + 1], U1[2 * NH + 1], U2[2 * NH + 1], Uo[2 * NH + 1], Ui[2 * NH + 1];
+  for (int n = -NH; n <= NH; ++n) {
+    U1[n + NH] = coefficient(z, nT, n);
+    U2[n + NH] = coefficient(z + nT, nT, n);
+    U[n + NH] = 0.5 * (U1[n + NH] + U2[n + NH]);
+  }
+  if (s->out) {
+    for (int n = -NH; n <= NH; ++n)
+      fprintf(s->out, "%d %.6f %d %.10e %.10e\n", d, f, n, creal(U[n + NH]), cimag(U[n + NH]));
+    printf("%8.1f Hz %10.4e  transient %.1e\n", f, cabs(U[NH]), norm_diff(U1, U2, NH));
+    goto done;
+  }
+  if (V == 0) {
+    double x0 = 0.0;
+    cplx H0;
+    if ((rc = at_rest(s, d, 1, &x0, f, &H0))) goto done;
+    printf("%8.1f Hz  moving-point run at rest / vtg_track_receptance - 1: %9.2e (|H| %.4e m/N), phase %+8.2e rad, "
+           "between periods %.1e\n",
+           f, cabs(U[NH]) / cabs(H0) - 1, cabs(H0), carg(U[NH] / H0), cabs(U1[NH] - U2[NH]) / cabs(U[NH]));
+    goto done;
+  }
+  for (int g = 0; g < G; ++g) xs[g] = s->pitch * g / G;
+  if ((rc = at_rest(s, d, (size_t)G, xs, f, H))) goto done;
+  for (int n = -NH; n <= NH; ++n) Uo[n + NH] = coefficient(H, (size_t)G, n);
+  double e_in = NAN;
+  if (input_side) {
+    for (int n = -NH; n <= NH && !rc; ++n) {
+      double fn = f + n * V / s->pitch;
+      if (fn < 0) {
+        Ui[n + NH] = NAN;
+        rc = 1;
+        break;
+      }
+      rc = at_rest(s, d, (size_t)G, xs, fn, hx);
+      if (!rc) Ui[n + NH] = coefficient(hx, (size_t)G, n);
+    }
+    if (rc) goto done;
+    e_in = norm_diff(U, Ui, NH);
+  }
+  double side = 0;
+  for (int n = -NH; n <= NH; ++n)
+    if (n) side += pow(cabs(U[n + NH]), 2);
+  printf("%8.1f Hz %10.4e %10.4e %+8.2f %% %+7.3f %7.2f %% %7.2f %% %8.2f %% %7.2f %% %9.1e\n", f, cabs(U[NH]),
+         cabs(Uo[NH]), 100 * (cabs(U[NH]) / cabs(Uo[NH]) - 1), carg(U[NH] / Uo[NH]), 100 * sqrt(side) / cabs(U[NH]),
+         100 * cabs(U[NH] - Uo[NH]) / cabs(U[NH]), 100 * norm_diff(U, Uo, NH), 100 * e_in,
+         norm_diff(U1, U2, NH));
+done:
+  free(uc), free(us), free(z), free(H), free(hx), free(xs);
+  return rc;
+}
+
+int main(int argc, char **argv)
+{
+  double kmh = argc > 1 ? strtod(argv[1], NULL) : 300.0, freq[MAXF];
+  const char *dname = argc > 2 ? argv[2] : "all";
+  int nfreq = 0, dirs[3], nd = 0;
+  if (!(kmh >= 0 && kmh <= 500)) {
+    fprintf(stderr, "moving_receptance: speed '%s' km/h (0..500)\n", argv[1]);
+    return 2;
+  }
+  if (!strcmp(dname, "vertical") || !strcmp(dname, "all")) dirs[nd++] = VTG_TRACK_VERTICAL;
+  if (!strcmp(dname, "lateral_head") || !strcmp(dname, "all")) dirs[nd++] = VTG_TRACK_LATERAL_HEAD;
+  if (!strcmp(dname, "torsion") || !strcmp(dname, "all")) dirs[nd++] = VTG_TRACK_TORSION;
+  if (!nd) {
+    fprintf(stderr, "moving_receptance: direction '%s' (vertical, lateral_head, torsion or all)\n", dname);
+    return 2;
+  }
+  if (argc > 3) {
+    char *e = argv[3];
+    while (*e && nfreq < MAXF) {
+      freq[nfreq] = strtod(e, &e);
+      if (!(freq[nfreq] > 0 && freq[nfreq] <= 6000) || (*e && *e != ',')) {
+        fprintf(stderr, "moving_receptance: frequencies '%s' (a comma list of Hz in (0, 6000])\n", argv[3]);
+        return 2;
+      }
+      ++nfreq;
+      if (*e == ',') ++e;
+    }
+  } else {
+    const double def[] = {50, 100, 200, 400, 700, 1000, 1500, 2000, 2500, 3000, 4000, 5000};
+    nfreq = (int)(sizeof def / sizeof def[0]);
+    memcpy(freq, def, sizeof def);
+  }
+  double dt_max = argc > 4 ? strtod(argv[4], NULL) : 5e-6;
+  if (!(dt_max >= 1e-7 && dt_max <= 2e-5)) {
+    fprintf(stderr, "moving_receptance: step '%s' s (1e-7..2e-5)\n", argv[4]);
+    return 2;
+  }
+  setup s = {0};
+  int input_side = 0;
+  if (make_setup(&s)) return fail(&s, "parameters");
+  for (int a = 5; a < argc; ++a) {
+    if (!strcmp(argv[a], "--input-side")) {
+      input_side = 1;
+    } else if (!strncmp(argv[a], "--out=", 6)) {
+      if (!(s.out = fopen(argv[a] + 6, "w"))) {
+        fprintf(stderr, "moving_receptance: cannot write '%s'\n", argv[a] + 6);
+        return 1;
+      }
+    } else if (!strchr(argv[a], '=') || argv[a][0] == '-') {
+      fprintf(stderr, "moving_receptance: unexpected argument '%s' (KEY=VALUE, --out=FILE or --input-side)\n",
+              argv[a]);
+      return 2;
+    } else if (vtg_params_assign(s.p, argv[a])) {
+      return fail(&s, argv[a]);
+    }
+  }
+  const double V = kmh / 3.6;
+  static const char *names[] = {"vertical", "lateral", "torsion", "lateral_head"};
+  for (int i = 0; i < nd; ++i) {
+    printf("\n%s, %.0f km/h (slab passing %.2f Hz, fastener passing %.1f Hz)\n", names[dirs[i]], kmh,
+           V / s.pitch, V / s.spacing);
+    if (V > 0)
+      printf("%11s %10s %10s %9s %7s %8s %8s %9s %8s %9s\n", "f", "|U0| m/N", "|mean H|", "|U0|/|H|-1", "phase",
+             "sidebands", "U0 err", "frozen", "input", "transient");
+    for (int k = 0; k < nfreq; ++k)
+      if (one_frequency(&s, dirs[i], V, freq[k], dt_max, input_side)) return 1;
+  }
+  vtg_params_destroy(s.p);
+  vtg_context_destroy(s.ctx);
+  if (s.out && fclose(s.out)) {
+    fprintf(stderr, "moving_receptance: writing --out failed\n");
+    return 1;
+  }
+  return 0;
+}
