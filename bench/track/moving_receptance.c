@@ -1,17 +1,19 @@
 /* What a moving wheel sees of the slab track, against what a model fitted to the track at rest would give
- * (docs/performance.md, "Tried: a state-space fit of the point receptances", the moving load).
+ * (docs/performance.md, "Tried: what a moving wheel sees, against a model fitted at rest").
  *
  * A harmonic point load F e^{i w t} moves with the speed V along the left rail of the coupled run's default case
  * track (vtg_vehicle_default_case: shear branches dropped, its window, the window following the load). The rail's
- * response under the load, u(t), is computed in the time domain (two runs, cos and sin, velocity Verlet with a
- * predicted velocity for the pad damping, dt about 5e-6 s; a smooth ramp over 0.02 s, then 0.1 s of settling)
- * and demodulated: u(t) e^{-i w t} / F is periodic with the slab passing period T = slab pitch / V, so
+ * response under the load, u(t), is computed in the time domain (two runs side by side, cos and sin, velocity
+ * Verlet with a predicted velocity for the pad damping, dt about 5e-6 s; a smooth ramp over 0.02 s, then at least
+ * 0.12 s of settling) and demodulated: u(t) e^{-i w t} / F is periodic with the slab passing period
+ * T = slab pitch / V, so
  *
  *     u(t) / F = e^{i w t} sum_n U_n e^{i n 2 pi t / T}
  *
  * with U_0 the moving load's mean receptance and U_n (n != 0) its sidebands (n = 10, 20, ...: the fastener
- * passing). Each U_n is taken over the second and the third slab period after settling; their difference shows
- * what is left of the transient.
+ * passing). U_n is taken over one slab period after the other until two in a row differ by less than 2e-4 (--tol)
+ * (over all harmonics) or 6 s are run; the last difference is printed as "transient" (the split pinned-pinned
+ * resonances decay in about a second: there the settled value is within about 1 %).
  *
  * Against it, two models built from the receptance at rest H(x, w) (vtg_track_receptance at 32 points per bay
  * over one slab): any model with the poles of the track at rest and position-dependent weights reproduces H(x, w)
@@ -22,16 +24,19 @@
  * model over every harmonic |n| <= NH, and the transient residue.
  *
  * usage: moving_receptance [SPEED_KMH [vertical|lateral_head|torsion|all [FREQS_HZ [DT_S [KEY=VALUE ...]
- *                          [--out=FILE] [--input-side]]]]]
+ *                          [--out=FILE] [--input-side] [--settle=S] [--tol=X]]]]]
  *   SPEED_KMH 300 by default; 0 holds the load over the fastener at x = 0 (check against vtg_track_receptance);
  *   FREQS_HZ a comma list (default 50, 100, 200, 400, 700, 1000, 1500, 2000, 2500, 3000, 4000, 5000);
  *   DT_S the largest step (5e-6 s; the step divides the slab passing period); KEY=VALUE registry assignments on
  *   top of the default case (a reduced or converged track); --out=FILE writes the moving load's U_n, one line
  *   "direction f_Hz n re im" each (direction 0 vertical, 2 torsion, 3 lateral at the head), and skips the
  *   models at rest (compare two tracks in motion: bench/track/moving_compare.py).
+ *   --settle=S the least settling before the first period is taken (0.12 s); --tol=X the agreement of two
+ *   periods in a row that ends the run (2e-4);
  *   --input-side also evaluates the model with the weights on the input side (the receptances at rest at the
  *   2 NH + 1 shifted frequencies: about 20 s more per frequency).
- * Takes about 4 s per frequency and direction at 300 km/h (1.6 s with --out). */
+ * Takes 2-4 s per frequency and direction at 300 km/h with --out (up to 40 s at the split resonances), a few
+ * seconds more without. */
 #define _GNU_SOURCE
 #include <complex.h>
 #include <math.h>
@@ -43,7 +48,7 @@
 
 #define NH 30        /* harmonics of the slab passing compared: |n| <= NH (n = 10, 20, 30 the fastener passing) */
 #define PER_BAY 32   /* points per fastener bay of the receptance at rest */
-#define MAXF 64
+#define MAXF 512
 
 typedef double complex cplx;
 
@@ -53,6 +58,8 @@ typedef struct {
   double spacing, pitch, h; /* fastener spacing, slab pitch, head to shear centre (m) */
   int per_slab;             /* fasteners per slab */
   FILE *out;                /* --out: the moving load's U_n, no models at rest */
+  double settle;            /* s of settling after the start (--settle) */
+  double tol;               /* two periods in a row agree to this (--tol) */
 } setup;
 
 static int fail(setup *s, const char *what)
@@ -90,42 +97,93 @@ static double response_of(const setup *s, int d, const double *ev)
   return ev[VTG_TRACK_EVAL_Y] - s->h * ev[VTG_TRACK_EVAL_PHI];
 }
 
-/* u(t) under F(t) = ramp(t) cos(w t + phase) moving from x = 0 at V, sampled over the last nrec steps */
-static int simulate(setup *s, int d, double V, double w, double phase, double dt, size_t nset, size_t nrec, double *u)
+/* One velocity-Verlet run of the track under the load g(t) cos(w t + phase) at x = V t (a predicted velocity for
+ * the pad damping; after a window shift the old acceleration, in the old window's modes, is not used). */
+typedef struct {
+  vtg_track *t;
+  size_t n;
+  double *q, *qd, *a, *v;
+} run;
+
+static int run_open(setup *s, run *r)
 {
-  vtg_track *t = NULL;
-  if (vtg_track_create(s->ctx, s->p, &t)) return fail(s, "vtg_track_create");
-  size_t n = vtg_track_dof_count(t);
-  double *q = calloc(n, sizeof *q), *qd = calloc(n, sizeof *qd), *a = calloc(n, sizeof *a), *v = calloc(n, sizeof *v);
-  const double ramp = 0.02;
-  int rc = (!q || !qd || !a || !v) ? 1 : 0;
-  double ev[VTG_TRACK_EVAL_COUNT], fy, fz, mx;
-  for (size_t k = 0; !rc && k < nset + nrec; ++k) {
-    double time = k * dt, x = V * time;
-    int shifted = 0;
-    if (k > 0) {
-      for (size_t i = 0; i < n; ++i) qd[i] += 0.5 * dt * a[i], q[i] += dt * qd[i];
-      rc = vtg_track_follow(t, x, x, q, qd, n, &shifted);
-      for (size_t i = 0; i < n; ++i) v[i] = qd[i] + (shifted ? 0.0 : 0.5 * dt * a[i]); /* predicted velocity */
+  if (vtg_track_create(s->ctx, s->p, &r->t)) return fail(s, "vtg_track_create");
+  r->n = vtg_track_dof_count(r->t);
+  r->q = calloc(r->n, sizeof(double)), r->qd = calloc(r->n, sizeof(double));
+  r->a = calloc(r->n, sizeof(double)), r->v = calloc(r->n, sizeof(double));
+  return !r->q || !r->qd || !r->a || !r->v;
+}
+
+static void run_close(run *r)
+{
+  free(r->q), free(r->qd), free(r->a), free(r->v);
+  vtg_track_destroy(r->t);
+}
+
+/* step k (time k dt): advance to it, then the accelerations there; *u the response under the load */
+static int run_step(setup *s, run *r, int d, size_t k, double dt, double V, double load, double *u)
+{
+  const size_t n = r->n;
+  double time = k * dt, x = V * time, ev[VTG_TRACK_EVAL_COUNT], fy, fz, mx;
+  int shifted = 0, rc = 0;
+  if (k > 0) {
+    for (size_t i = 0; i < n; ++i) r->qd[i] += 0.5 * dt * r->a[i], r->q[i] += dt * r->qd[i];
+    rc = vtg_track_follow(r->t, x, x, r->q, r->qd, n, &shifted);
+    for (size_t i = 0; i < n; ++i) r->v[i] = r->qd[i] + (shifted ? 0.0 : 0.5 * dt * r->a[i]);
+  }
+  load_of(s, d, load, &fy, &fz, &mx);
+  if (!rc) rc = vtg_track_forces(r->t, time, r->q, r->v, n, r->a);
+  if (!rc) rc = vtg_track_point_load(r->t, 0, x, fy, fz, mx, r->a, n);
+  if (!rc && k > 0)
+    for (size_t i = 0; i < n; ++i) r->qd[i] += 0.5 * dt * r->a[i];
+  if (!rc) rc = vtg_track_rail_eval(r->t, r->q, r->qd, n, 0, x, ev);
+  *u = response_of(s, d, ev);
+  return rc;
+}
+
+/* The harmonics U_n (|n| <= NH) of u(t) e^{-i w t} / F under F e^{i w t} moving at V (the cos and the sin run side
+ * by side), over whole periods of nT steps: after the settling, period after period until two in a row differ by
+ * less than tol (relative, over all harmonics) or tmax is reached; *resid the last difference. */
+static int harmonics(setup *s, int d, double V, double w, double dt, size_t nT, cplx *U, double *resid)
+{
+  const double ramp = 0.02, tol = s->tol, tmax = 6.0;
+  run runs[2] = {{0}, {0}};
+  cplx *E = malloc(nT * sizeof *E), acc[2 * NH + 1], prev[2 * NH + 1];
+  int rc = !E || run_open(s, &runs[0]) || run_open(s, &runs[1]);
+  for (size_t j = 0; !rc && j < nT; ++j) E[j] = cexp(-I * 2.0 * M_PI * (double)j / (double)nT);
+  size_t nset = (size_t)ceil(s->settle / (nT * dt)) * nT, k = 0;
+  int have_prev = 0;
+  *resid = INFINITY;
+  for (int p = 0; p < 2 * NH + 1; ++p) acc[p] = 0;
+  for (; !rc; ++k) {
+    double time = k * dt, g = time < ramp ? 0.5 - 0.5 * cos(M_PI * time / ramp) : 1.0, uc, us;
+    rc = run_step(s, &runs[0], d, k, dt, V, g * cos(w * time), &uc);
+    if (!rc) rc = run_step(s, &runs[1], d, k, dt, V, g * sin(w * time), &us);
+    if (!rc && !(isfinite(uc) && isfinite(us))) {
+      fprintf(stderr, "moving_receptance: non-finite response at t = %g s\n", time);
+      rc = 1;
     }
-    double g = time < ramp ? 0.5 - 0.5 * cos(M_PI * time / ramp) : 1.0;
-    load_of(s, d, g * cos(w * time + phase), &fy, &fz, &mx);
-    if (!rc) rc = vtg_track_forces(t, time, q, v, n, a);
-    if (!rc) rc = vtg_track_point_load(t, 0, x, fy, fz, mx, a, n);
-    if (!rc && k > 0)
-      for (size_t i = 0; i < n; ++i) qd[i] += 0.5 * dt * a[i];
-    if (!rc && k >= nset) {
-      rc = vtg_track_rail_eval(t, q, qd, n, 0, x, ev);
-      u[k - nset] = response_of(s, d, ev);
-      if (!isfinite(u[k - nset])) {
-        fprintf(stderr, "moving_receptance: non-finite response at t = %g s\n", time);
-        rc = 1;
-      }
+    if (rc || k < nset) continue;
+    size_t j = (k - nset) % nT;
+    cplx z = (uc + I * us) * cexp(-I * w * time);
+    for (int n = -NH; n <= NH; ++n) acc[n + NH] += z * E[((size_t)(n + (long)nT) % nT) * j % nT];
+    if (j + 1 < nT) continue;
+    for (int n = -NH; n <= NH; ++n) U[n + NH] = acc[n + NH] / (double)nT, acc[n + NH] = 0;
+    if (have_prev) {
+      double e = 0, r = 0;
+      for (int n = 0; n < 2 * NH + 1; ++n) e += pow(cabs(U[n] - prev[n]), 2), r += pow(cabs(U[n]), 2);
+      *resid = sqrt(e / r);
+      if (*resid < tol || time + nT * dt > tmax) break;
     }
+    memcpy(prev, U, sizeof prev);
+    have_prev = 1;
   }
   if (rc && vtg_context_last_message(s->ctx)[0]) fail(s, "simulation");
-  free(q), free(qd), free(a), free(v);
-  vtg_track_destroy(t);
+  if (!rc && !(*resid < tol))
+    fprintf(stderr, "moving_receptance: %.1f Hz not settled to %g in %g s (last two periods differ by %.1e)\n",
+            w / (2.0 * M_PI), tol, tmax, *resid);
+  run_close(&runs[0]), run_close(&runs[1]);
+  free(E);
   return rc ? 1 : 0;
 }
 
@@ -169,26 +227,16 @@ static int one_frequency(setup *s, int d, double V, double f, double dt_max, int
   double T = V > 0 ? s->pitch / V : 0.05;
   size_t nT = (size_t)ceil(T / dt_max);
   double dt = T / nT;
-  size_t nset = (size_t)ceil(0.12 / T) * nT; /* a whole number of periods: x = 0 mod pitch at the record's start */
-  size_t nrec = 2 * nT;
-  double *uc = malloc(nrec * sizeof *uc), *us = malloc(nrec * sizeof *us);
-  cplx *z = malloc(nrec * sizeof *z), *H = malloc((size_t)G * sizeof *H), *hx = malloc((size_t)G * sizeof *hx);
-  double *xs = malloc((size_t)G * sizeof *xs);
-  int rc = !uc || !us || !z || !H || !hx || !xs;
-  if (!rc) rc = simulate(s, d, V, w, 0.0, dt, nset, nrec, uc);
-  if (!rc) rc = simulate(s, d, V, w, -0.5 * M_PI, dt, nset, nrec, us);
+  double *xs = malloc((size_t)G * sizeof *xs), resid;
+  cplx *H = malloc((size_t)G * sizeof *H), *hx = malloc((size_t)G * sizeof *hx);
+  cplx U[2 * NH + 1], Uo[2 * NH + 1], Ui[2 * NH + 1];
+  int rc = !H || !hx || !xs;
+  if (!rc) rc = harmonics(s, d, V, w, dt, nT, U, &resid);
   if (rc) goto done;
-  for (size_t j = 0; j < nrec; ++j) z[j] = (uc[j] + I * us[j]) * cexp(-I * w * (double)(nset + j) * dt);
-  cplx U[2 * NH + 1], U1[2 * NH + 1], U2[2 * NH + 1], Uo[2 * NH + 1], Ui[2 * NH + 1];
-  for (int n = -NH; n <= NH; ++n) {
-    U1[n + NH] = coefficient(z, nT, n);
-    U2[n + NH] = coefficient(z + nT, nT, n);
-    U[n + NH] = 0.5 * (U1[n + NH] + U2[n + NH]);
-  }
   if (s->out) {
     for (int n = -NH; n <= NH; ++n)
       fprintf(s->out, "%d %.6f %d %.10e %.10e\n", d, f, n, creal(U[n + NH]), cimag(U[n + NH]));
-    printf("%8.1f Hz %10.4e  transient %.1e\n", f, cabs(U[NH]), norm_diff(U1, U2, NH));
+    printf("%8.1f Hz %10.4e  transient %.1e\n", f, cabs(U[NH]), resid);
     goto done;
   }
   if (V == 0) {
@@ -197,7 +245,7 @@ static int one_frequency(setup *s, int d, double V, double f, double dt_max, int
     if ((rc = at_rest(s, d, 1, &x0, f, &H0))) goto done;
     printf("%8.1f Hz  moving-point run at rest / vtg_track_receptance - 1: %9.2e (|H| %.4e m/N), phase %+8.2e rad, "
            "between periods %.1e\n",
-           f, cabs(U[NH]) / cabs(H0) - 1, cabs(H0), carg(U[NH] / H0), cabs(U1[NH] - U2[NH]) / cabs(U[NH]));
+           f, cabs(U[NH]) / cabs(H0) - 1, cabs(H0), carg(U[NH] / H0), resid);
     goto done;
   }
   for (int g = 0; g < G; ++g) xs[g] = s->pitch * g / G;
@@ -223,10 +271,9 @@ static int one_frequency(setup *s, int d, double V, double f, double dt_max, int
     if (n) side += pow(cabs(U[n + NH]), 2);
   printf("%8.1f Hz %10.4e %10.4e %+8.2f %% %+7.3f %7.2f %% %7.2f %% %8.2f %% %7.2f %% %9.1e\n", f, cabs(U[NH]),
          cabs(Uo[NH]), 100 * (cabs(U[NH]) / cabs(Uo[NH]) - 1), carg(U[NH] / Uo[NH]), 100 * sqrt(side) / cabs(U[NH]),
-         100 * cabs(U[NH] - Uo[NH]) / cabs(U[NH]), 100 * norm_diff(U, Uo, NH), 100 * e_in,
-         norm_diff(U1, U2, NH));
+         100 * cabs(U[NH] - Uo[NH]) / cabs(U[NH]), 100 * norm_diff(U, Uo, NH), 100 * e_in, resid);
 done:
-  free(uc), free(us), free(z), free(H), free(hx), free(xs);
+  free(H), free(hx), free(xs);
   return rc;
 }
 
@@ -268,18 +315,35 @@ int main(int argc, char **argv)
     return 2;
   }
   setup s = {0};
+  s.settle = 0.12;
+  s.tol = 2e-4;
   int input_side = 0;
   if (make_setup(&s)) return fail(&s, "parameters");
   for (int a = 5; a < argc; ++a) {
     if (!strcmp(argv[a], "--input-side")) {
       input_side = 1;
+    } else if (!strncmp(argv[a], "--settle=", 9)) {
+      char *e;
+      s.settle = strtod(argv[a] + 9, &e);
+      if (*e || !(s.settle >= 0.05 && s.settle <= 10)) {
+        fprintf(stderr, "moving_receptance: --settle '%s' s (0.05..10)\n", argv[a] + 9);
+        return 2;
+      }
+    } else if (!strncmp(argv[a], "--tol=", 6)) {
+      char *e;
+      s.tol = strtod(argv[a] + 6, &e);
+      if (*e || !(s.tol >= 1e-6 && s.tol <= 0.1)) {
+        fprintf(stderr, "moving_receptance: --tol '%s' (1e-6..0.1)\n", argv[a] + 6);
+        return 2;
+      }
     } else if (!strncmp(argv[a], "--out=", 6)) {
       if (!(s.out = fopen(argv[a] + 6, "w"))) {
         fprintf(stderr, "moving_receptance: cannot write '%s'\n", argv[a] + 6);
         return 1;
       }
     } else if (!strchr(argv[a], '=') || argv[a][0] == '-') {
-      fprintf(stderr, "moving_receptance: unexpected argument '%s' (KEY=VALUE, --out=FILE or --input-side)\n",
+      fprintf(stderr, "moving_receptance: unexpected argument '%s' (KEY=VALUE, --out=FILE, --input-side, "
+                      "--settle=S, --tol=X)\n",
               argv[a]);
       return 2;
     } else if (vtg_params_assign(s.p, argv[a])) {
