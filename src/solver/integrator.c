@@ -103,20 +103,23 @@ void vtg_integrator_destroy(vtg_integrator *it)
 static int stability_check(vtg_integrator *it, int mode)
 {
   static const char *fn = "vtg_integrator_create";
-  double w_est, w_bound, rate;
-  int rc = vtg__system_frequency_bound(it->sys, &w_bound, &rate);
-  if (rc) return rc;
+  double w_est = 0.0, w_bound, rate;
+  vtg__system_frequency_bound(it->sys, &w_bound, &rate);
   double lim = vtg_integrator_zhai_limit(it->psi, it->phi);
   double rate_lim = 2.0 / (1.0 + 2.0 * it->phi); /* two-step state update, real negative eigenvalue */
   int bad_r = rate * it->dt > rate_lim;
-  if (w_bound * it->dt <= lim && !bad_r) { /* the upper bound proves the step stable: no power iteration */
+  const int bound_ok = w_bound * it->dt <= lim; /* the upper bound proves the step stable: no power iteration */
+  if (bound_ok && !bad_r) {
     vtg__log(it->ctx, VTG_LOG_INFO, "%s: Zhai stable step: omega_max <= %.6g rad/s (Gershgorin bound), dt = %.6g s, "
                                     "omega*dt <= %.4g < %.4g",
              fn, w_bound, it->dt, w_bound * it->dt, lim);
     return VTG_OK;
   }
-  if ((rc = vtg_system_frequency_estimate(it->sys, &w_est, &w_bound, &rate))) return rc;
-  int bad_w = w_bound * it->dt > lim && w_est * it->dt > lim;
+  if (!bound_ok) {
+    int rc = vtg_system_frequency_estimate(it->sys, &w_est, &w_bound, &rate);
+    if (rc) return rc;
+  }
+  int bad_w = !bound_ok && w_est * it->dt > lim;
   if (!bad_w && !bad_r) {
     vtg__log(it->ctx, VTG_LOG_INFO, "%s: Zhai stable step: omega_max ~ %.6g rad/s (bound %.6g), dt = %.6g s, "
                                     "omega*dt = %.4g < %.4g",

@@ -731,12 +731,11 @@ static void frequency_bound(vtg_system *sys)
   sys->bound_cached = 1;
 }
 
-int vtg__system_frequency_bound(vtg_system *sys, double *omega_bound, double *rate_max)
+void vtg__system_frequency_bound(vtg_system *sys, double *omega_bound, double *rate_max)
 {
   frequency_bound(sys);
   *omega_bound = sys->freq_bound;
   *rate_max = sys->rate_bound;
-  return VTG_OK;
 }
 
 int vtg_system_frequency_estimate(vtg_system *sys, double *omega_max, double *omega_bound, double *rate_max)

@@ -194,11 +194,11 @@ double vtg__elements_energy(const vtg_system *sys, const double *q);
 int vtg__elements_reference(const vtg__model *m,
                             int (*add)(void *, size_t, const size_t *, const double *, double, double), void *user);
 
-/* Right-hand side at (t, q, qd, s): accelerations qdd, state derivatives sdot, element outputs into
- * sys->out. Allocates nothing. Errors name the time, DOF or element. */
 /* The Gershgorin bound of the highest frequency (rad/s) and the largest relaxation rate (1/s) of
  * vtg_system_frequency_estimate without its power iteration (which costs about 0.15 s on the default case) */
-int vtg__system_frequency_bound(vtg_system *sys, double *omega_bound, double *rate_max);
+void vtg__system_frequency_bound(vtg_system *sys, double *omega_bound, double *rate_max);
+/* Right-hand side at (t, q, qd, s): accelerations qdd, state derivatives sdot, element outputs into
+ * sys->out. Allocates nothing. Errors name the time, DOF or element. */
 int vtg__system_rhs(vtg_system *sys, double t, const double *q, const double *qd, const double *s, double *qdd,
                     double *sdot, const char *func);
 /* Total generalized force (no division by the mass) at the given state into f, sdot as above. */
