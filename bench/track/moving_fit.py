@@ -137,10 +137,19 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
     ap.add_argument("fit")
     ap.add_argument("check")
-    ap.add_argument("--orders", default="16,32,64,128")
-    ap.add_argument("--direction", type=int, default=0)
-    ap.add_argument("--iters", type=int, default=15)
+    ap.add_argument("--orders", default="16,32,64,128", help="pole-pair counts, a comma list of whole numbers >= 1")
+    ap.add_argument("--direction", type=int, default=0, choices=(0, 2, 3),
+                    help="0 vertical, 2 torsion, 3 lateral at the head")
+    ap.add_argument("--iters", type=int, default=15, help="pole relocations (>= 1)")
     a = ap.parse_args()
+    try:
+        orders = [int(x) for x in a.orders.split(",")]
+    except ValueError:
+        orders = []
+    if not orders or min(orders) < 1:
+        ap.error("--orders %r: a comma list of whole numbers >= 1" % a.orders)
+    if a.iters < 1:
+        ap.error("--iters %d: at least 1" % a.iters)
     f, ns, F = read(a.fit, a.direction)
     fc, nc, C = read(a.check, a.direction)
     if not np.array_equal(ns, nc) or not np.array_equal(ns, -ns[::-1]):
@@ -152,7 +161,7 @@ def main():
                                                                                           len(ns), len(fc)))
     print("%-6s %-8s %-30s %-30s %-30s" % ("N", "states", "U_0 on the check grid", "all harmonics, check",
                                              "all harmonics, fit grid"))
-    for N in [int(x) for x in a.orders.split(",")]:
+    for N in orders:
         poles, r = fit(s, F, W, ns, N, a.iters, f[0], f[-1])
         M, Mf = model(sc, ns, poles, r), model(s, ns, poles, r)
         e0 = np.abs(M[k0] - C[k0]) / np.abs(C[k0])

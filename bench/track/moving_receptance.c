@@ -277,13 +277,21 @@ done:
   return rc;
 }
 
+/* the whole of text as a number in [lo, hi] (a trailing character, NaN or a value out of range: 0) */
+static int number_in(const char *text, double lo, double hi, double *v)
+{
+  char *e;
+  *v = strtod(text, &e);
+  return e != text && !*e && *v >= lo && *v <= hi;
+}
+
 int main(int argc, char **argv)
 {
-  double kmh = argc > 1 ? strtod(argv[1], NULL) : 300.0, freq[MAXF];
+  double kmh = 300.0, freq[MAXF];
   const char *dname = argc > 2 ? argv[2] : "all";
   int nfreq = 0, dirs[3], nd = 0;
-  if (!(kmh >= 0 && kmh <= 500)) {
-    fprintf(stderr, "moving_receptance: speed '%s' km/h (0..500)\n", argv[1]);
+  if (argc > 1 && !number_in(argv[1], 0, 500, &kmh)) {
+    fprintf(stderr, "moving_receptance: speed '%s' km/h (a number in 0..500)\n", argv[1]);
     return 2;
   }
   if (!strcmp(dname, "vertical") || !strcmp(dname, "all")) dirs[nd++] = VTG_TRACK_VERTICAL;
@@ -304,14 +312,22 @@ int main(int argc, char **argv)
       ++nfreq;
       if (*e == ',') ++e;
     }
+    if (*e) {
+      fprintf(stderr, "moving_receptance: more than %d frequencies in '%s'\n", MAXF, argv[3]);
+      return 2;
+    }
+    if (!nfreq) {
+      fprintf(stderr, "moving_receptance: no frequency in '%s'\n", argv[3]);
+      return 2;
+    }
   } else {
     const double def[] = {50, 100, 200, 400, 700, 1000, 1500, 2000, 2500, 3000, 4000, 5000};
     nfreq = (int)(sizeof def / sizeof def[0]);
     memcpy(freq, def, sizeof def);
   }
-  double dt_max = argc > 4 ? strtod(argv[4], NULL) : 5e-6;
-  if (!(dt_max >= 1e-7 && dt_max <= 2e-5)) {
-    fprintf(stderr, "moving_receptance: step '%s' s (1e-7..2e-5)\n", argv[4]);
+  double dt_max = 5e-6;
+  if (argc > 4 && !number_in(argv[4], 1e-7, 2e-5, &dt_max)) {
+    fprintf(stderr, "moving_receptance: step '%s' s (a number in 1e-7..2e-5)\n", argv[4]);
     return 2;
   }
   setup s = {0};
@@ -323,16 +339,12 @@ int main(int argc, char **argv)
     if (!strcmp(argv[a], "--input-side")) {
       input_side = 1;
     } else if (!strncmp(argv[a], "--settle=", 9)) {
-      char *e;
-      s.settle = strtod(argv[a] + 9, &e);
-      if (*e || !(s.settle >= 0.05 && s.settle <= 10)) {
+      if (!number_in(argv[a] + 9, 0.05, 10, &s.settle)) {
         fprintf(stderr, "moving_receptance: --settle '%s' s (0.05..10)\n", argv[a] + 9);
         return 2;
       }
     } else if (!strncmp(argv[a], "--tol=", 6)) {
-      char *e;
-      s.tol = strtod(argv[a] + 6, &e);
-      if (*e || !(s.tol >= 1e-6 && s.tol <= 0.1)) {
+      if (!number_in(argv[a] + 6, 1e-6, 0.1, &s.tol)) {
         fprintf(stderr, "moving_receptance: --tol '%s' (1e-6..0.1)\n", argv[a] + 6);
         return 2;
       }

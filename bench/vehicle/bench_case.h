@@ -5,7 +5,16 @@
 #define VTG_BENCH_CASE_H
 
 #include <stdio.h>
+#include <stdlib.h>
 #include "vtgear/vtgear.h"
+
+/* the whole of text as a positive finite number (a trailing character, NaN, inf or a value <= 0: 0) */
+static int positive_number(const char *text, double *v)
+{
+  char *e;
+  *v = strtod(text, &e);
+  return e != text && !*e && *v > 0 && *v < 1e300;
+}
 
 typedef struct {
   const char *track, *wheelset;

@@ -47,10 +47,11 @@ out:
 
 int main(int argc, char **argv)
 {
-  double duration = argc > 1 ? atof(argv[1]) : 0.3, speed = argc > 2 ? atof(argv[2]) : 300.0;
+  double duration = 0.3, speed = 300.0;
   const char *track = argc > 3 ? argv[3] : "slab", *wsm = argc > 4 ? argv[4] : "flexible";
-  if (!(duration > 0) || !(speed > 0)) {
-    fprintf(stderr, "bench_components: DURATION and SPEED_KMH must be positive numbers\n");
+  if ((argc > 1 && !positive_number(argv[1], &duration)) || (argc > 2 && !positive_number(argv[2], &speed))) {
+    fprintf(stderr, "bench_components: DURATION '%s' and SPEED_KMH '%s' must be positive numbers\n",
+            argc > 1 ? argv[1] : "", argc > 2 ? argv[2] : "");
     return 2;
   }
   if ((strcmp(track, "slab") && strcmp(track, "rigid")) || (strcmp(wsm, "flexible") && strcmp(wsm, "rigid"))) {

@@ -71,8 +71,11 @@ static int pick(const char *arg, const char *a, const char *b, int *first, int *
 
 int main(int argc, char **argv)
 {
-  double duration = argc > 1 ? atof(argv[1]) : 0.5;
-  if (!(duration > 0)) duration = 0.5;
+  double duration = 0.5;
+  if (argc > 1 && !positive_number(argv[1], &duration)) {
+    fprintf(stderr, "bench_realtime: DURATION '%s' s is not a positive number\n", argv[1]);
+    return 2;
+  }
   const char *which = argc > 2 ? argv[2] : "both", *speeds = argc > 3 ? argv[3] : "300";
   const char *wsm = argc > 4 ? argv[4] : "flexible";
   int slab, rigid, flex, rws;
@@ -89,9 +92,8 @@ int main(int argc, char **argv)
   char buf[256];
   snprintf(buf, sizeof buf, "%s", speeds);
   for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
-    c.speed_kmh = atof(tok);
-    if (!(c.speed_kmh > 0)) {
-      fprintf(stderr, "bench_realtime: speed '%s' km/h is not positive\n", tok);
+    if (!positive_number(tok, &c.speed_kmh)) {
+      fprintf(stderr, "bench_realtime: speed '%s' km/h is not a positive number\n", tok);
       return 2;
     }
     for (int w = 0; w < 2; ++w) {
