@@ -6,7 +6,8 @@ usage: sweep.py GRID.json [GRID.json ...] [--out DIR] [--vtgear PATH] [--jobs N]
 
 Each case runs in its own folder DIR/cases/<name>/ (name from speed, wheelset, eccentricities, seed,
 duration, integrator and a hash of extra --set overrides) and keeps summary.json, the channels (channels.vtgb
-from the Python package, channels.csv from a program), run.log and case.json (the inputs). A case is skipped when its summary.json exists and its recorded inputs match.
+from the Python package, channels.csv from a program), run.log and case.json (the inputs). A case is skipped
+when its summary.json exists and its recorded inputs match.
 Per study: DIR/<study>/summary.csv (one row per case), params.json and params.txt (the parameter set with
 the study's overrides), failed.txt. The runner: the Python package (vtgear.run in --jobs threads; the library
 runs them in parallel) unless a vtgear program is given by --vtgear or $VTGEAR (one child process per case).
